@@ -1,0 +1,39 @@
+// Errors thrown by softlight. Errors about input carry the file and, where known, the
+// line and column (1-based; 0 means unknown), so the command can print
+// `file:line:col: error: message`.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace softlight {
+
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& message) : std::runtime_error(message) {}
+};
+
+// Bad input: a file, or a value passed through the API, that cannot be used.
+class InputError : public Error {
+ public:
+  InputError(std::string file, int line, int column, const std::string& message)
+      : Error(message), file_(std::move(file)), line_(line), column_(column) {}
+  explicit InputError(const std::string& message) : InputError("", 0, 0, message) {}
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+  // "file:line:col: error: message", leaving out the parts that are unknown.
+  std::string describe() const;
+
+ private:
+  std::string file_;
+  int line_ = 0, column_ = 0;
+};
+
+// A request beyond a documented limit (image size, memory) or an I/O failure.
+class LimitError : public Error {
+ public:
+  using Error::Error;
+};
+
+}  // namespace softlight

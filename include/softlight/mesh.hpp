@@ -1,0 +1,51 @@
+// Indexed triangle meshes, normal generation and procedural shapes.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "softlight/math.hpp"
+
+namespace softlight {
+
+// An indexed triangle mesh. `indices` holds three vertex indices per triangle, wound
+// counter-clockwise when seen from the front. `normals`, `texcoords` and `colors` are
+// either empty or hold one entry per position.
+struct Mesh {
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;
+  std::vector<Vec2> texcoords;
+  std::vector<Vec4> colors;
+  std::vector<std::uint32_t> indices;
+
+  std::size_t vertex_count() const { return positions.size(); }
+  std::size_t triangle_count() const { return indices.size() / 3; }
+  // Throws InputError when attribute sizes disagree or an index is out of range.
+  void validate() const;
+};
+
+enum class NormalWeighting {
+  kArea,   // each face contributes its unnormalized cross product (weight = 2 * area)
+  kAngle,  // each face contributes its unit normal times the corner angle at the vertex
+};
+
+// Replaces the normals with smooth per-vertex normals: the weighted average of the
+// normals of the faces that share each vertex (by index), normalized.
+void generate_smooth_normals(Mesh& mesh, NormalWeighting weighting = NormalWeighting::kArea);
+// Makes the mesh flat-shaded: every triangle gets its own three vertices, each with
+// the face normal normalize((p1 - p0) x (p2 - p0)). Texcoords and colours are kept.
+void generate_flat_normals(Mesh& mesh);
+
+// Procedural shapes, centred on the origin, with smooth normals (flat for the cube's
+// faces and the caps) and texture coordinates in [0, 1].
+Mesh make_uv_sphere(float radius, int segments, int rings);
+// A plane in y = 0 facing +y, size_x by size_z, split into div_x by div_z quads.
+Mesh make_plane(float size_x, float size_z, int div_x, int div_z);
+Mesh make_cube(float size);
+// Cylinder and cone along y, from y = -height/2 to +height/2, with caps.
+Mesh make_cylinder(float radius, float height, int segments);
+Mesh make_cone(float radius, float height, int segments);
+// Torus in the xz plane: major radius to the tube's centre, minor radius of the tube.
+Mesh make_torus(float major_radius, float minor_radius, int major_segments, int minor_segments);
+
+}  // namespace softlight

@@ -1,0 +1,1 @@
+target_sources(softlight PRIVATE error.cpp image.cpp math.cpp thread_pool.cpp)

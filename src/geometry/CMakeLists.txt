@@ -1,0 +1,1 @@
+target_sources(softlight PRIVATE mesh.cpp normals.cpp shapes.cpp)

@@ -1,0 +1,119 @@
+#include "lighting/lighting.hpp"
+
+#include "lighting/fast_pow.hpp"
+
+namespace softlight {
+
+namespace generic {
+void shade(const LightingModel&, const Material&, ColorMaterial, const ShadePoints&,
+           const ShadeTerms&);
+}
+namespace avx2 {
+void shade(const LightingModel&, const Material&, ColorMaterial, const ShadePoints&,
+           const ShadeTerms&);
+}
+namespace avx512 {
+void shade(const LightingModel&, const Material&, ColorMaterial, const ShadePoints&,
+           const ShadeTerms&);
+}
+
+namespace {
+using ShadeFn = void (*)(const LightingModel&, const Material&, ColorMaterial, const ShadePoints&,
+                         const ShadeTerms&);
+
+ShadeFn pick_kernel() {
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl"))
+    return avx512::shade;
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return avx2::shade;
+  return generic::shade;
+}
+
+const ShadeFn kShade = pick_kernel();
+}  // namespace
+
+void shade(const LightingModel& model, const Material& material, ColorMaterial color_material,
+           const ShadePoints& points, const ShadeTerms& terms) {
+  kShade(model, material, color_material, points, terms);
+}
+
+PointTerms shade_point(const LightingModel& model, const Material& material, Vec3 p, Vec3 n,
+                       ColorMaterial color_material, Vec4 color) {
+  float px = p.x, py = p.y, pz = p.z, nx = n.x, ny = n.y, nz = n.z;
+  float cr = color.x, cg = color.y, cb = color.z, ca = color.w;
+  ShadePoints pts;
+  pts.px = &px;
+  pts.py = &py;
+  pts.pz = &pz;
+  pts.nx = &nx;
+  pts.ny = &ny;
+  pts.nz = &nz;
+  pts.color[0] = &cr;
+  pts.color[1] = &cg;
+  pts.color[2] = &cb;
+  pts.color[3] = &ca;
+  pts.count = 1;
+  PointTerms r;
+  ShadeTerms t;
+  t.ambient[0] = &r.ambient.x;
+  t.ambient[1] = &r.ambient.y;
+  t.ambient[2] = &r.ambient.z;
+  t.diffuse[0] = &r.diffuse.x;
+  t.diffuse[1] = &r.diffuse.y;
+  t.diffuse[2] = &r.diffuse.z;
+  t.specular[0] = &r.specular.x;
+  t.specular[1] = &r.specular.y;
+  t.specular[2] = &r.specular.z;
+  t.alpha = &r.alpha;
+  shade(model, material, color_material, pts, t);
+  return r;
+}
+
+float fast_pow(float x, float a) { return detail::fast_pow(x, a); }
+
+namespace {
+struct EyeLightBuilder {
+  const Mat4& eye_from_world;
+  EyeLight operator()(const DirectionalLight& l) const {
+    EyeLight e;
+    Vec3 to_light = normalize(eye_from_world.transform_vector(-l.direction));
+    e.position = to_vec4(to_light, 0.0f);
+    set_colors(e, l.color);
+    return e;
+  }
+  EyeLight operator()(const PointLight& l) const {
+    EyeLight e;
+    e.position = to_vec4(eye_from_world.transform_point(l.position), 1.0f);
+    set_colors(e, l.color);
+    set_attenuation(e, l.attenuation);
+    return e;
+  }
+  EyeLight operator()(const SpotLight& l) const {
+    EyeLight e;
+    e.position = to_vec4(eye_from_world.transform_point(l.position), 1.0f);
+    e.spot_direction = normalize(eye_from_world.transform_vector(l.direction));
+    e.spot_cutoff_degrees = l.cutoff_degrees;
+    e.spot_exponent = l.exponent;
+    set_colors(e, l.color);
+    set_attenuation(e, l.attenuation);
+    return e;
+  }
+  static void set_colors(EyeLight& e, const LightColors& c) {
+    e.ambient = c.ambient;
+    e.diffuse = c.diffuse;
+    e.specular = c.specular;
+  }
+  static void set_attenuation(EyeLight& e, const Attenuation& a) {
+    e.k0 = a.constant;
+    e.k1 = a.linear;
+    e.k2 = a.quadratic;
+  }
+};
+}  // namespace
+
+EyeLight to_eye_light(const Light& light, const Mat4& eye_from_world) {
+  return std::visit(EyeLightBuilder{eye_from_world}, light);
+}
+
+}  // namespace softlight

@@ -1,0 +1,85 @@
+// The lighting equation of DESIGN.md (the OpenGL 1.x equation, GL 2.1 section 2.14.1),
+// evaluated for batches of points in eye space. This is the only implementation of
+// the equation: flat, Gouraud and Phong shading all call shade().
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "softlight/light.hpp"
+#include "softlight/material.hpp"
+#include "softlight/render.hpp"
+
+namespace softlight {
+
+// A light in eye space, in the form the equation uses (GL's light parameters).
+struct EyeLight {
+  // w == 0: unit direction from the surface towards the light (directional light).
+  // w == 1: position of the light.
+  Vec4 position{0, 0, 1, 0};
+  Vec3 ambient{0, 0, 0}, diffuse{1, 1, 1}, specular{1, 1, 1};
+  Vec3 spot_direction{0, 0, -1};  // unit, eye space
+  float spot_exponent = 0;
+  float spot_cutoff_degrees = 180;  // 180: no cone
+  float k0 = 1, k1 = 0, k2 = 0;
+};
+
+// Everything the equation needs besides the material and the points.
+struct LightingModel {
+  std::vector<EyeLight> lights;
+  Vec3 scene_ambient{0.2f, 0.2f, 0.2f};
+  Reflection reflection = Reflection::kBlinnPhong;
+  Viewer viewer = Viewer::kLocal;
+};
+
+// Moves a scene light (world space) into eye space.
+EyeLight to_eye_light(const Light& light, const Mat4& eye_from_world);
+
+// Points to light, structure of arrays. Normals must be unit length and already
+// oriented (flipped for back faces under two-sided lighting). `color` is read only
+// when `color_material` is not kNone (one RGBA per point: r, g, b, a arrays).
+struct ShadePoints {
+  const float* px = nullptr;
+  const float* py = nullptr;
+  const float* pz = nullptr;
+  const float* nx = nullptr;
+  const float* ny = nullptr;
+  const float* nz = nullptr;
+  const float* color[4] = {nullptr, nullptr, nullptr, nullptr};
+  int count = 0;
+};
+
+// The terms of the equation per point, unclamped, RGB structure of arrays:
+//   ambient  = e + a_m a_scene + sum att spot a_m a_i
+//   diffuse  = sum att spot max(N.L, 0) d_m d_i
+//   specular = sum att spot f s_m s_i max(X, 0)^shininess
+//   alpha    = the diffuse alpha of the material (or of the colour, under colour material)
+struct ShadeTerms {
+  float* ambient[3] = {nullptr, nullptr, nullptr};
+  float* diffuse[3] = {nullptr, nullptr, nullptr};
+  float* specular[3] = {nullptr, nullptr, nullptr};
+  float* alpha = nullptr;
+};
+
+void shade(const LightingModel& model, const Material& material, ColorMaterial color_material,
+           const ShadePoints& points, const ShadeTerms& terms);
+
+// Convenience for one point (tests, flat shading of a single face): returns the
+// terms as {ambient, diffuse, specular} and alpha.
+struct PointTerms {
+  Vec3 ambient, diffuse, specular;
+  float alpha = 1;
+  Vec3 sum() const { return ambient + diffuse + specular; }
+};
+PointTerms shade_point(const LightingModel& model, const Material& material, Vec3 eye_position,
+                       Vec3 unit_normal, ColorMaterial color_material = ColorMaterial::kNone,
+                       Vec4 color = {1, 1, 1, 1});
+
+// x^a for x in [0, 1] and a in [0, 128], through exp2(a * log2(x)) with polynomial
+// log2 and exp2. Its relative error is below 2e-6 over that domain (measured by
+// tests/lighting/fast_pow_test.cpp against std::pow on a dense sweep), so a
+// specular term of at most 1 differs from std::pow by less than 1/255 by a
+// factor of more than 1000. fast_pow(0, 0) = 1 as std::pow gives.
+float fast_pow(float x, float a);
+
+}  // namespace softlight

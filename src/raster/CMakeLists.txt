@@ -1,0 +1,1 @@
+target_sources(softlight PRIVATE pipeline.cpp)

@@ -1,0 +1,1 @@
+target_sources(softlight PRIVATE camera.cpp demo.cpp render.cpp)

@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# softlight_test(NAME LABEL source...): one GoogleTest binary, registered with CTest
+# test by test and labelled (unit, golden, gl, mesa, fuzz).
+function(softlight_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE softlight::softlight GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    SOFTLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SOFTLIGHT_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(lighting)
+add_subdirectory(geometry)
+add_subdirectory(raster)
+add_subdirectory(scene)
+add_subdirectory(io)
+add_subdirectory(golden)
+add_subdirectory(cli)
