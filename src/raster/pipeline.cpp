@@ -1,1 +1,883 @@
-// placeholder
+#include "raster/pipeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <deque>
+#include <string>
+
+#include "core/thread_pool.hpp"
+#include "softlight/error.hpp"
+
+namespace softlight {
+
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// Vertex stage output. Plain floats so clipping can interpolate it as an array.
+
+struct VertexOut {
+  float clip[4];
+  float eye[3];        // eye-space position (divided by w)
+  float normal[3];     // eye-space normal (normalized if the state asks)
+  float color[4];      // the vertex colour as given (unlit drawing, colour material)
+  float lit[4];        // Gouraud / provoking-vertex: front colour, clamped (primary)
+  float lit_spec[3];   // front secondary colour (separate specular), clamped
+  float back_lit[4];   // the same for back faces under two-sided lighting
+  float back_lit_spec[3];
+  float uv[2];
+};
+constexpr int kVertexFloats = sizeof(VertexOut) / sizeof(float);
+static_assert(sizeof(VertexOut) == kVertexFloats * sizeof(float));
+
+VertexOut lerp(const VertexOut& a, const VertexOut& b, float t) {
+  VertexOut r;
+  const float* pa = reinterpret_cast<const float*>(&a);
+  const float* pb = reinterpret_cast<const float*>(&b);
+  float* pr = reinterpret_cast<float*>(&r);
+  for (int i = 0; i < kVertexFloats; ++i) pr[i] = pa[i] + (pb[i] - pa[i]) * t;
+  return r;
+}
+
+inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
+// Structure-of-arrays scratch space for one call of the lighting kernel.
+struct ShadeScratch {
+  static constexpr int kCapacity = 256;
+  float px[kCapacity], py[kCapacity], pz[kCapacity];
+  float nx[kCapacity], ny[kCapacity], nz[kCapacity];
+  float col[4][kCapacity];
+  float amb[3][kCapacity], dif[3][kCapacity], spe[3][kCapacity], alpha[kCapacity];
+
+  ShadePoints points(int count) const {
+    ShadePoints p;
+    p.px = px;
+    p.py = py;
+    p.pz = pz;
+    p.nx = nx;
+    p.ny = ny;
+    p.nz = nz;
+    for (int c = 0; c < 4; ++c) p.color[c] = col[c];
+    p.count = count;
+    return p;
+  }
+  ShadeTerms terms() {
+    ShadeTerms t;
+    for (int c = 0; c < 3; ++c) {
+      t.ambient[c] = amb[c];
+      t.diffuse[c] = dif[c];
+      t.specular[c] = spe[c];
+    }
+    t.alpha = alpha;
+    return t;
+  }
+  // The shaded colour of point i: primary and secondary combined as GL does. Without
+  // separate specular all terms are summed, then clamped; with it the primary colour is
+  // clamped first (texturing goes there) and the specular added after.
+  void combined(int i, bool separate_specular, float* rgba) const {
+    for (int c = 0; c < 3; ++c) {
+      float primary = amb[c][i] + dif[c][i];
+      rgba[c] = separate_specular ? clamp01(clamp01(primary) + spe[c][i])
+                                  : clamp01(primary + spe[c][i]);
+    }
+    rgba[3] = clamp01(alpha[i]);
+  }
+  // Per-vertex colours, clamped as GL clamps lit vertex colours before interpolation.
+  void vertex_colors(int i, bool separate_specular, float* primary, float* secondary) const {
+    for (int c = 0; c < 3; ++c) {
+      float p = amb[c][i] + dif[c][i];
+      if (separate_specular) {
+        primary[c] = clamp01(p);
+        secondary[c] = clamp01(spe[c][i]);
+      } else {
+        primary[c] = clamp01(p + spe[c][i]);
+        secondary[c] = 0.0f;
+      }
+    }
+    primary[3] = clamp01(alpha[i]);
+  }
+};
+
+bool needs_vertex_lighting(const DrawState& s) {
+  return s.lit && (s.shading == ShadingMode::kGouraud ||
+                   (s.shading == ShadingMode::kFlat && s.flat_point == FlatPoint::kProvokingVertex));
+}
+
+// Lights vertices [begin, end) of `out` (positions and normals already filled).
+void light_vertices(const DrawState& s, VertexOut* out, int count, ShadeScratch& k) {
+  for (int side = 0; side < (s.two_sided ? 2 : 1); ++side) {
+    const Material& material = side == 0 ? s.front : s.back;
+    const float sign = side == 0 ? 1.0f : -1.0f;
+    for (int base = 0; base < count; base += ShadeScratch::kCapacity) {
+      int n = std::min(ShadeScratch::kCapacity, count - base);
+      for (int i = 0; i < n; ++i) {
+        const VertexOut& v = out[base + i];
+        k.px[i] = v.eye[0];
+        k.py[i] = v.eye[1];
+        k.pz[i] = v.eye[2];
+        k.nx[i] = sign * v.normal[0];
+        k.ny[i] = sign * v.normal[1];
+        k.nz[i] = sign * v.normal[2];
+        for (int c = 0; c < 4; ++c) k.col[c][i] = v.color[c];
+      }
+      shade(s.lighting, material, s.color_material, k.points(n), k.terms());
+      for (int i = 0; i < n; ++i) {
+        VertexOut& v = out[base + i];
+        if (side == 0)
+          k.vertex_colors(i, s.separate_specular, v.lit, v.lit_spec);
+        else
+          k.vertex_colors(i, s.separate_specular, v.back_lit, v.back_lit_spec);
+      }
+    }
+  }
+}
+
+void run_vertices(const Frame& frame, const Draw& draw, int begin, int end, VertexOut* out,
+                  ShadeScratch& scratch) {
+  const DrawState& s = frame.states[draw.state];
+  const DrawGeometry& g = draw.geometry;
+  for (int i = begin; i < end; ++i) {
+    VertexOut& v = out[i - begin];
+    std::memset(&v, 0, sizeof v);
+    Vec4 eye = draw.eye_from_model * g.positions[i];
+    Vec4 clip = frame.clip_from_eye * eye;
+    v.clip[0] = clip.x;
+    v.clip[1] = clip.y;
+    v.clip[2] = clip.z;
+    v.clip[3] = clip.w;
+    // Lighting uses the eye-space point (x/w, y/w, z/w) (GL 2.1 section 2.14.1).
+    float inv_w = eye.w != 0.0f ? 1.0f / eye.w : 1.0f;
+    v.eye[0] = eye.x * inv_w;
+    v.eye[1] = eye.y * inv_w;
+    v.eye[2] = eye.z * inv_w;
+    Vec3 n = draw.eye_from_model_normal * (g.normals.empty() ? s.normal : g.normals[i]);
+    n = n * s.normal_scale;
+    if (s.normalize_normals) n = normalize(n);
+    v.normal[0] = n.x;
+    v.normal[1] = n.y;
+    v.normal[2] = n.z;
+    Vec4 c = g.colors.empty() ? s.color : g.colors[i];
+    v.color[0] = c.x;
+    v.color[1] = c.y;
+    v.color[2] = c.z;
+    v.color[3] = c.w;
+    if (!g.texcoords.empty()) {
+      v.uv[0] = g.texcoords[i].x;
+      v.uv[1] = g.texcoords[i].y;
+    }
+  }
+  if (needs_vertex_lighting(s)) light_vertices(s, out, end - begin, scratch);
+}
+
+// ---------------------------------------------------------------------------------------
+// Clipping. Planes in clip space, each as a dot product with (x, y, z, w) that must be
+// >= 0 inside: near and far (-w <= z <= w), the guard band for x and y, and w > 0
+// (which only matters for projections that can put points on the eye plane).
+
+struct ClipPlanes {
+  float plane[7][4];
+  static constexpr int kCount = 7;
+};
+
+ClipPlanes make_clip_planes(float guard_x, float guard_y) {
+  return {{{0, 0, 1, 1},
+           {0, 0, -1, 1},
+           {-1, 0, 0, guard_x},
+           {1, 0, 0, guard_x},
+           {0, -1, 0, guard_y},
+           {0, 1, 0, guard_y},
+           {0, 0, 0, 1}}};
+}
+
+inline float plane_distance(const float* p, const float* clip) {
+  return p[0] * clip[0] + p[1] * clip[1] + p[2] * clip[2] + p[3] * clip[3];
+}
+
+// Distance to the w > 0 plane, offset so that w exactly 0 counts as outside.
+inline float distance_to(const ClipPlanes& planes, int k, const float* clip) {
+  float d = plane_distance(planes.plane[k], clip);
+  return k == 6 ? d - 1e-30f : d;
+}
+
+unsigned outcode(const ClipPlanes& planes, const float* clip) {
+  unsigned code = 0;
+  for (int k = 0; k < ClipPlanes::kCount; ++k)
+    if (!(distance_to(planes, k, clip) >= 0.0f)) code |= 1u << k;
+  return code;
+}
+
+// ---------------------------------------------------------------------------------------
+// Triangle setup and binning.
+
+struct Record {
+  std::int32_t x[3], y[3];  // raster space (y down), fixed point, area > 0 in this order
+  float z[3];               // window depth
+  float inv_w[3];           // 1 / clip w
+  const VertexOut* v[3];
+  float flat[4];            // flat shading: the face's colour (front or back as it faces)
+  float flat_spec[3];
+  std::int32_t min_x, min_y, max_x, max_y;  // pixels whose centres may be covered
+  bool back;
+};
+
+struct Chunk {
+  std::uint32_t draw = 0;
+  int first = 0, count = 0;  // triangles of the draw
+  std::vector<Record> records;
+  std::deque<VertexOut> clipped;  // vertices made by clipping (stable addresses)
+  std::vector<std::uint32_t> bin_offsets;
+  std::vector<std::uint16_t> bin_items;
+};
+
+constexpr int kTrianglesPerChunk = 2048;
+constexpr int kVerticesPerChunk = 1024;
+// A clipped triangle becomes at most 7 sub-triangles: 2048 * 7 < 2^16 records.
+constexpr std::uint32_t kMaxChunks = 1u << 16;
+
+struct SetupContext {
+  const Frame* frame;
+  const DrawState* state;
+  int target_width, target_height;
+  float vp_x, vp_y, vp_w, vp_h;
+  int scissor_x0, scissor_y0, scissor_x1, scissor_y1;  // raster space, exclusive max
+  int tiles_x;
+};
+
+// Flat colours of one source triangle, for both sides.
+struct FlatColors {
+  float front[4], front_spec[3], back[4], back_spec[3];
+};
+
+constexpr std::int64_t kOne = 1 << kSubpixelBits;
+constexpr std::int64_t kHalf = kOne / 2;
+
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+  std::int64_t q = a / b;
+  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
+}
+
+void setup_triangle(const SetupContext& ctx, const VertexOut* a, const VertexOut* b,
+                    const VertexOut* c, const FlatColors* flat, Chunk& chunk) {
+  const VertexOut* v[3] = {a, b, c};
+  Record r;
+  float fx[3], fy[3];
+  for (int i = 0; i < 3; ++i) {
+    const float* clip = v[i]->clip;
+    float inv_w = 1.0f / clip[3];
+    float nx = clip[0] * inv_w, ny = clip[1] * inv_w, nz = clip[2] * inv_w;
+    fx[i] = ctx.vp_x + (nx + 1.0f) * 0.5f * ctx.vp_w;
+    float y_up = ctx.vp_y + (ny + 1.0f) * 0.5f * ctx.vp_h;
+    fy[i] = static_cast<float>(ctx.target_height) - y_up;
+    const Viewport& vp = ctx.frame->viewport;
+    r.z[i] = vp.depth_near + (vp.depth_far - vp.depth_near) * (nz + 1.0f) * 0.5f;
+    r.inv_w[i] = inv_w;
+    r.x[i] = static_cast<std::int32_t>(std::lround(fx[i] * static_cast<float>(kOne)));
+    r.y[i] = static_cast<std::int32_t>(std::lround(fy[i] * static_cast<float>(kOne)));
+    r.v[i] = v[i];
+  }
+  // Twice the signed area in raster space (y down); GL's window space has y up, so a
+  // counter-clockwise triangle there has a negative area here.
+  std::int64_t area = (std::int64_t(r.x[1]) - r.x[0]) * (std::int64_t(r.y[2]) - r.y[0]) -
+                      (std::int64_t(r.x[2]) - r.x[0]) * (std::int64_t(r.y[1]) - r.y[0]);
+  if (area == 0) return;
+  const DrawState& s = *ctx.state;
+  bool ccw_in_gl = area < 0;
+  bool front = ccw_in_gl == s.front_ccw;
+  if ((s.cull == CullMode::kBack && !front) || (s.cull == CullMode::kFront && front)) return;
+  r.back = !front;
+  if (area < 0) {  // orient so that area > 0 and all edge functions are positive inside
+    std::swap(r.x[1], r.x[2]);
+    std::swap(r.y[1], r.y[2]);
+    std::swap(r.z[1], r.z[2]);
+    std::swap(r.inv_w[1], r.inv_w[2]);
+    std::swap(r.v[1], r.v[2]);
+  }
+  std::int64_t min_x = std::min({r.x[0], r.x[1], r.x[2]});
+  std::int64_t max_x = std::max({r.x[0], r.x[1], r.x[2]});
+  std::int64_t min_y = std::min({r.y[0], r.y[1], r.y[2]});
+  std::int64_t max_y = std::max({r.y[0], r.y[1], r.y[2]});
+  // Pixel p's sample is at (p + 1/2): the first pixel with a sample >= min.
+  r.min_x = static_cast<std::int32_t>(std::max<std::int64_t>(floor_div(min_x - kHalf + kOne - 1, kOne), ctx.scissor_x0));
+  r.min_y = static_cast<std::int32_t>(std::max<std::int64_t>(floor_div(min_y - kHalf + kOne - 1, kOne), ctx.scissor_y0));
+  r.max_x = static_cast<std::int32_t>(std::min<std::int64_t>(floor_div(max_x - kHalf, kOne), ctx.scissor_x1 - 1));
+  r.max_y = static_cast<std::int32_t>(std::min<std::int64_t>(floor_div(max_y - kHalf, kOne), ctx.scissor_y1 - 1));
+  if (r.min_x > r.max_x || r.min_y > r.max_y) return;
+  if (flat) {
+    const float* col = r.back && s.two_sided ? flat->back : flat->front;
+    const float* spec = r.back && s.two_sided ? flat->back_spec : flat->front_spec;
+    std::copy(col, col + 4, r.flat);
+    std::copy(spec, spec + 3, r.flat_spec);
+  }
+  chunk.records.push_back(r);
+}
+
+// Clips a triangle that crosses planes `planes_hit` and sets up the pieces.
+void clip_and_setup(const SetupContext& ctx, const ClipPlanes& planes, unsigned planes_hit,
+                    const VertexOut* a, const VertexOut* b, const VertexOut* c,
+                    const FlatColors* flat, Chunk& chunk) {
+  // Sutherland-Hodgman on a polygon of at most 3 + 7 vertices.
+  const VertexOut* poly[2][12];
+  int count = 3;
+  poly[0][0] = a;
+  poly[0][1] = b;
+  poly[0][2] = c;
+  int cur = 0;
+  for (int k = 0; k < ClipPlanes::kCount && count >= 3; ++k) {
+    if (!(planes_hit & (1u << k))) continue;
+    int out = 0;
+    for (int i = 0; i < count; ++i) {
+      const VertexOut* p = poly[cur][i];
+      const VertexOut* q = poly[cur][(i + 1) % count];
+      float dp = distance_to(planes, k, p->clip), dq = distance_to(planes, k, q->clip);
+      bool p_in = dp >= 0.0f, q_in = dq >= 0.0f;
+      if (p_in) poly[1 - cur][out++] = p;
+      if (p_in != q_in) {
+        // Interpolate from the inside vertex towards the outside one, so the new vertex
+        // is the same whichever way the shared edge is walked (no cracks).
+        const VertexOut* in = p_in ? p : q;
+        const VertexOut* ov = p_in ? q : p;
+        float din = p_in ? dp : dq, dout = p_in ? dq : dp;
+        float t = din / (din - dout);
+        chunk.clipped.push_back(lerp(*in, *ov, t));
+        poly[1 - cur][out++] = &chunk.clipped.back();
+      }
+    }
+    count = out;
+    cur = 1 - cur;
+  }
+  for (int i = 1; i + 1 < count; ++i) {
+    // Fan from the last vertex keeps the provoking (last) vertex of the source
+    // triangle in every piece when it was not clipped away.
+    setup_triangle(ctx, poly[cur][i - 1], poly[cur][i], poly[cur][count - 1], flat, chunk);
+  }
+}
+
+// Lights the flat faces of a chunk: once per triangle, at the centroid with the
+// geometric face normal, or by taking the provoking vertex's lit colours.
+void flat_colors(const DrawState& s, const Draw& draw, const VertexOut* verts, int first,
+                 int count, std::vector<FlatColors>& out, ShadeScratch& k) {
+  out.resize(count);
+  const auto& idx = draw.geometry.indices;
+  if (!s.lit) {
+    for (int t = 0; t < count; ++t) {
+      const VertexOut& pv = verts[idx[3 * (first + t) + 2]];
+      FlatColors& f = out[t];
+      for (int c = 0; c < 4; ++c) f.front[c] = f.back[c] = pv.color[c];
+      for (int c = 0; c < 3; ++c) f.front_spec[c] = f.back_spec[c] = 0.0f;
+    }
+    return;
+  }
+  if (s.flat_point == FlatPoint::kProvokingVertex) {
+    for (int t = 0; t < count; ++t) {
+      const VertexOut& pv = verts[idx[3 * (first + t) + 2]];
+      FlatColors& f = out[t];
+      std::copy(pv.lit, pv.lit + 4, f.front);
+      std::copy(pv.lit_spec, pv.lit_spec + 3, f.front_spec);
+      std::copy(pv.back_lit, pv.back_lit + 4, f.back);
+      std::copy(pv.back_lit_spec, pv.back_lit_spec + 3, f.back_spec);
+    }
+    return;
+  }
+  for (int side = 0; side < (s.two_sided ? 2 : 1); ++side) {
+    const Material& material = side == 0 ? s.front : s.back;
+    for (int base = 0; base < count; base += ShadeScratch::kCapacity) {
+      int n = std::min(ShadeScratch::kCapacity, count - base);
+      for (int i = 0; i < n; ++i) {
+        const std::uint32_t* tri = &idx[3 * (first + base + i)];
+        const VertexOut& v0 = verts[tri[0]];
+        const VertexOut& v1 = verts[tri[1]];
+        const VertexOut& v2 = verts[tri[2]];
+        Vec3 p0{v0.eye[0], v0.eye[1], v0.eye[2]}, p1{v1.eye[0], v1.eye[1], v1.eye[2]},
+            p2{v2.eye[0], v2.eye[1], v2.eye[2]};
+        Vec3 normal = normalize(cross(p1 - p0, p2 - p0));
+        // Agree with the vertex normals, so a mesh wound the other way round from its
+        // normals is still lit from the side its normals face.
+        Vec3 vsum{v0.normal[0] + v1.normal[0] + v2.normal[0], v0.normal[1] + v1.normal[1] + v2.normal[1],
+                  v0.normal[2] + v1.normal[2] + v2.normal[2]};
+        if (dot(normal, vsum) < 0.0f) normal = -normal;
+        if (side == 1) normal = -normal;
+        Vec3 centroid = (p0 + p1 + p2) * (1.0f / 3.0f);
+        k.px[i] = centroid.x;
+        k.py[i] = centroid.y;
+        k.pz[i] = centroid.z;
+        k.nx[i] = normal.x;
+        k.ny[i] = normal.y;
+        k.nz[i] = normal.z;
+        for (int c = 0; c < 4; ++c) k.col[c][i] = (v0.color[c] + v1.color[c] + v2.color[c]) * (1.0f / 3.0f);
+      }
+      shade(s.lighting, material, s.color_material, k.points(n), k.terms());
+      for (int i = 0; i < n; ++i) {
+        FlatColors& f = out[base + i];
+        if (side == 0)
+          k.vertex_colors(i, s.separate_specular, f.front, f.front_spec);
+        else
+          k.vertex_colors(i, s.separate_specular, f.back, f.back_spec);
+      }
+    }
+  }
+  if (!s.two_sided) {
+    for (auto& f : out) {
+      std::copy(f.front, f.front + 4, f.back);
+      std::copy(f.front_spec, f.front_spec + 3, f.back_spec);
+    }
+  }
+}
+
+void bin_chunk(const SetupContext& ctx, Chunk& chunk) {
+  const int tiles_x = ctx.tiles_x;
+  const int tiles_y = (ctx.target_height + kTileSize - 1) / kTileSize;
+  chunk.bin_offsets.assign(static_cast<std::size_t>(tiles_x) * tiles_y + 1, 0);
+  for (const Record& r : chunk.records)
+    for (int ty = r.min_y / kTileSize; ty <= r.max_y / kTileSize; ++ty)
+      for (int tx = r.min_x / kTileSize; tx <= r.max_x / kTileSize; ++tx)
+        ++chunk.bin_offsets[ty * tiles_x + tx + 1];
+  for (std::size_t i = 1; i < chunk.bin_offsets.size(); ++i)
+    chunk.bin_offsets[i] += chunk.bin_offsets[i - 1];
+  chunk.bin_items.resize(chunk.bin_offsets.back());
+  std::vector<std::uint32_t> fill(chunk.bin_offsets.begin(), chunk.bin_offsets.end() - 1);
+  for (std::size_t i = 0; i < chunk.records.size(); ++i) {
+    const Record& r = chunk.records[i];
+    for (int ty = r.min_y / kTileSize; ty <= r.max_y / kTileSize; ++ty)
+      for (int tx = r.min_x / kTileSize; tx <= r.max_x / kTileSize; ++tx)
+        chunk.bin_items[fill[ty * tiles_x + tx]++] = static_cast<std::uint16_t>(i);
+  }
+}
+
+bool depth_passes(DepthTest func, float z, float stored) {
+  switch (func) {
+    case DepthTest::kNever: return false;
+    case DepthTest::kLess: return z < stored;
+    case DepthTest::kEqual: return z == stored;
+    case DepthTest::kLessEqual: return z <= stored;
+    case DepthTest::kGreater: return z > stored;
+    case DepthTest::kNotEqual: return z != stored;
+    case DepthTest::kGreaterEqual: return z >= stored;
+    case DepthTest::kAlways: return true;
+  }
+  return false;
+}
+
+// Edge (a -> b) is a top edge (horizontal, above the interior) or a left edge; in
+// raster space with positive area, that is dy < 0, or dy == 0 and dx > 0.
+inline bool top_left(std::int64_t dx, std::int64_t dy) { return dy < 0 || (dy == 0 && dx > 0); }
+
+struct EdgeSetup {
+  // E_k(x, y) = a_k * x + b_k * y + c_k for edge k (vertices k+1 -> k+2), >= 0 inside
+  // after the fill-rule bias, at fixed-point sample positions.
+  std::int64_t a[3], b[3], c[3];
+  std::int64_t area;
+};
+
+EdgeSetup edges_of(const Record& r) {
+  EdgeSetup e;
+  for (int k = 0; k < 3; ++k) {
+    int i = (k + 1) % 3, j = (k + 2) % 3;
+    std::int64_t dx = std::int64_t(r.x[j]) - r.x[i], dy = std::int64_t(r.y[j]) - r.y[i];
+    // E(p) = dx * (p.y - y_i) - dy * (p.x - x_i)
+    e.a[k] = -dy;
+    e.b[k] = dx;
+    e.c[k] = dy * r.x[i] - dx * r.y[i] + (top_left(dx, dy) ? 0 : -1);
+  }
+  e.area = (std::int64_t(r.x[1]) - r.x[0]) * (std::int64_t(r.y[2]) - r.y[0]) -
+           (std::int64_t(r.x[2]) - r.x[0]) * (std::int64_t(r.y[1]) - r.y[0]);
+  return e;
+}
+
+constexpr std::uint32_t kNoTriangle = 0xFFFFFFFFu;
+constexpr int kTilePixels = kTileSize * kTileSize;
+
+struct TileScratch {
+  float depth[kTilePixels];
+  std::uint32_t id[kTilePixels];
+  float color[kTilePixels][4];
+  ShadeScratch shade;
+  std::uint16_t batch_pixel[ShadeScratch::kCapacity];
+};
+
+}  // namespace
+
+struct Pipeline::Impl {
+  explicit Impl(int threads) : pool(threads) {}
+  ThreadPool pool;
+  std::vector<std::unique_ptr<TileScratch>> tile_scratch;
+  std::vector<std::unique_ptr<ShadeScratch>> shade_scratch;
+  std::vector<std::vector<VertexOut>> vertices;  // per draw
+  std::vector<Chunk> chunks;
+  std::vector<std::vector<FlatColors>> flat_scratch;
+
+  void render(const Frame& frame, const ColorTarget& color, float* depth);
+  void run_tile(const Frame& frame, const SetupContext& ctx, const ColorTarget& target,
+                float* depth, int tile, TileScratch& ts);
+};
+
+Pipeline::Pipeline(int threads) : impl_(std::make_unique<Impl>(threads)) {}
+Pipeline::~Pipeline() = default;
+int Pipeline::threads() const { return impl_->pool.size(); }
+
+void Pipeline::render(const Frame& frame, const ColorTarget& color, float* depth) {
+  impl_->render(frame, color, depth);
+}
+
+namespace {
+
+void load_tile(const Frame& frame, const ColorTarget& t, const float* depth, int x0, int y0, int w,
+               int h, TileScratch& ts) {
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
+    for (int x = 0; x < w; ++x) {
+      int i = y * kTileSize + x;
+      ts.id[i] = kNoTriangle;
+      ts.depth[i] = frame.clear_depth ? frame.clear_depth_value
+                                      : depth[static_cast<std::size_t>(y0 + y) * t.width + x0 + x];
+      float* c = ts.color[i];
+      if (frame.clear_color) {
+        c[0] = frame.clear_color_value.x;
+        c[1] = frame.clear_color_value.y;
+        c[2] = frame.clear_color_value.z;
+        c[3] = frame.clear_color_value.w;
+        continue;
+      }
+      // Loading undoes the store's encoding for 8-bit targets (exact for linear).
+      int px = x0 + x;
+      auto dec = [&](std::uint8_t v) {
+        float f = v / 255.0f;
+        return t.gamma == Gamma::kSrgb ? srgb_decode(f) : f;
+      };
+      switch (t.format) {
+        case TargetFormat::kRgba8: {
+          const std::uint8_t* p = row + 4 * px;
+          c[0] = dec(p[0]), c[1] = dec(p[1]), c[2] = dec(p[2]), c[3] = p[3] / 255.0f;
+          break;
+        }
+        case TargetFormat::kBgra8: {
+          const std::uint8_t* p = row + 4 * px;
+          c[0] = dec(p[2]), c[1] = dec(p[1]), c[2] = dec(p[0]), c[3] = p[3] / 255.0f;
+          break;
+        }
+        case TargetFormat::kArgb8: {
+          const std::uint8_t* p = row + 4 * px;
+          c[0] = dec(p[1]), c[1] = dec(p[2]), c[2] = dec(p[3]), c[3] = p[0] / 255.0f;
+          break;
+        }
+        case TargetFormat::kRgb8: {
+          const std::uint8_t* p = row + 3 * px;
+          c[0] = dec(p[0]), c[1] = dec(p[1]), c[2] = dec(p[2]), c[3] = 1.0f;
+          break;
+        }
+        case TargetFormat::kBgr8: {
+          const std::uint8_t* p = row + 3 * px;
+          c[0] = dec(p[2]), c[1] = dec(p[1]), c[2] = dec(p[0]), c[3] = 1.0f;
+          break;
+        }
+        case TargetFormat::kRgba32f: {
+          std::memcpy(c, row + 16 * px, 16);
+          if (t.gamma == Gamma::kSrgb)
+            for (int k = 0; k < 3; ++k) c[k] = srgb_decode(c[k]);
+          break;
+        }
+      }
+    }
+  }
+}
+
+void store_tile(const ColorTarget& t, float* depth, int x0, int y0, int w, int h,
+                const TileScratch& ts) {
+  for (int y = 0; y < h; ++y) {
+    std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
+    for (int x = 0; x < w; ++x) {
+      int i = y * kTileSize + x;
+      depth[static_cast<std::size_t>(y0 + y) * t.width + x0 + x] = ts.depth[i];
+      float c[4] = {ts.color[i][0], ts.color[i][1], ts.color[i][2], ts.color[i][3]};
+      if (t.gamma == Gamma::kSrgb)
+        for (int k = 0; k < 3; ++k) c[k] = srgb_encode(c[k]);
+      int px = x0 + x;
+      switch (t.format) {
+        case TargetFormat::kRgba8: {
+          std::uint8_t* p = row + 4 * px;
+          p[0] = to_unorm8(c[0]), p[1] = to_unorm8(c[1]), p[2] = to_unorm8(c[2]), p[3] = to_unorm8(c[3]);
+          break;
+        }
+        case TargetFormat::kBgra8: {
+          std::uint8_t* p = row + 4 * px;
+          p[0] = to_unorm8(c[2]), p[1] = to_unorm8(c[1]), p[2] = to_unorm8(c[0]), p[3] = to_unorm8(c[3]);
+          break;
+        }
+        case TargetFormat::kArgb8: {
+          std::uint8_t* p = row + 4 * px;
+          p[0] = to_unorm8(c[3]), p[1] = to_unorm8(c[0]), p[2] = to_unorm8(c[1]), p[3] = to_unorm8(c[2]);
+          break;
+        }
+        case TargetFormat::kRgb8: {
+          std::uint8_t* p = row + 3 * px;
+          p[0] = to_unorm8(c[0]), p[1] = to_unorm8(c[1]), p[2] = to_unorm8(c[2]);
+          break;
+        }
+        case TargetFormat::kBgr8: {
+          std::uint8_t* p = row + 3 * px;
+          p[0] = to_unorm8(c[2]), p[1] = to_unorm8(c[1]), p[2] = to_unorm8(c[0]);
+          break;
+        }
+        case TargetFormat::kRgba32f: {
+          if (t.clamp)
+            for (int k = 0; k < 4; ++k) c[k] = clamp01(c[k]);
+          std::memcpy(row + 16 * px, c, 16);
+          break;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void Pipeline::Impl::run_tile(const Frame& frame, const SetupContext& ctx, const ColorTarget& target,
+                              float* depth, int tile, TileScratch& ts) {
+  const int tx = tile % ctx.tiles_x, ty = tile / ctx.tiles_x;
+  const int x0 = tx * kTileSize, y0 = ty * kTileSize;
+  const int w = std::min(kTileSize, target.width - x0), h = std::min(kTileSize, target.height - y0);
+  load_tile(frame, target, depth, x0, y0, w, h, ts);
+
+  // Visibility: depth test every covered sample, remember the winning triangle.
+  for (std::uint32_t ci = 0; ci < chunks.size(); ++ci) {
+    const Chunk& chunk = chunks[ci];
+    if (chunk.records.empty()) continue;
+    const DrawState& s = frame.states[frame.draws[chunk.draw].state];
+    const bool test = s.depth_test, write = s.depth_test && s.depth_write;
+    for (std::uint32_t bi = chunk.bin_offsets[tile]; bi < chunk.bin_offsets[tile + 1]; ++bi) {
+      const std::uint16_t local = chunk.bin_items[bi];
+      const Record& r = chunk.records[local];
+      const std::uint32_t id = (ci << 16) | local;
+      EdgeSetup e = edges_of(r);
+      const int px0 = std::max(r.min_x, x0), px1 = std::min(r.max_x, x0 + w - 1);
+      const int py0 = std::max(r.min_y, y0), py1 = std::min(r.max_y, y0 + h - 1);
+      if (px0 > px1 || py0 > py1) continue;
+      const float inv_area = 1.0f / static_cast<float>(e.area);
+      for (int py = py0; py <= py1; ++py) {
+        const std::int64_t sy = std::int64_t(py) * kOne + kHalf;
+        const std::int64_t sx0 = std::int64_t(px0) * kOne + kHalf;
+        std::int64_t e0 = e.a[0] * sx0 + e.b[0] * sy + e.c[0];
+        std::int64_t e1 = e.a[1] * sx0 + e.b[1] * sy + e.c[1];
+        std::int64_t e2 = e.a[2] * sx0 + e.b[2] * sy + e.c[2];
+        const std::int64_t step0 = e.a[0] * kOne, step1 = e.a[1] * kOne, step2 = e.a[2] * kOne;
+        for (int px = px0; px <= px1; ++px, e0 += step0, e1 += step1, e2 += step2) {
+          if ((e0 | e1 | e2) < 0) continue;
+          // Depth is affine in screen space: barycentric weights of the window z.
+          float z = (static_cast<float>(e0) * r.z[0] + static_cast<float>(e1) * r.z[1] +
+                     static_cast<float>(e2) * r.z[2]) * inv_area;
+          const int i = (py - y0) * kTileSize + (px - x0);
+          if (test && !depth_passes(s.depth_func, z, ts.depth[i])) continue;
+          if (write) ts.depth[i] = z;
+          ts.id[i] = id;
+        }
+      }
+    }
+  }
+
+  // Shading: each visible pixel once. Per-pixel lighting is batched by draw and side.
+  ShadeScratch& k = ts.shade;
+  int batch = 0;
+  std::uint32_t batch_state = 0;
+  bool batch_back = false;
+  auto flush = [&] {
+    if (batch == 0) return;
+    const DrawState& s = frame.states[batch_state];
+    shade(s.lighting, batch_back && s.two_sided ? s.back : s.front, s.color_material,
+          k.points(batch), k.terms());
+    for (int b = 0; b < batch; ++b) k.combined(b, s.separate_specular, ts.color[ts.batch_pixel[b]]);
+    batch = 0;
+  };
+  for (int py = 0; py < h; ++py) {
+    for (int px = 0; px < w; ++px) {
+      const int i = py * kTileSize + px;
+      const std::uint32_t id = ts.id[i];
+      if (id == kNoTriangle) continue;
+      const Chunk& chunk = chunks[id >> 16];
+      const Record& r = chunk.records[id & 0xFFFF];
+      const std::uint32_t state_index = frame.draws[chunk.draw].state;
+      const DrawState& s = frame.states[state_index];
+      float* out = ts.color[i];
+      if (s.shading == ShadingMode::kFlat) {
+        for (int c = 0; c < 3; ++c) out[c] = clamp01(r.flat[c] + r.flat_spec[c]);
+        out[3] = clamp01(r.flat[3]);
+        continue;
+      }
+      // Perspective-correct barycentrics at the pixel centre: screen-space weights
+      // divided by each vertex's w, renormalized.
+      const float sx = static_cast<float>(x0 + px) + 0.5f, sy = static_cast<float>(y0 + py) + 0.5f;
+      float lam[3];
+      for (int q = 0; q < 3; ++q) {
+        int a = (q + 1) % 3, b = (q + 2) % 3;
+        float ax = r.x[a] * (1.0f / kOne), ay = r.y[a] * (1.0f / kOne);
+        float bx = r.x[b] * (1.0f / kOne), by = r.y[b] * (1.0f / kOne);
+        lam[q] = ((bx - ax) * (sy - ay) - (by - ay) * (sx - ax)) * r.inv_w[q];
+      }
+      const float norm = 1.0f / (lam[0] + lam[1] + lam[2]);
+      const float b0 = lam[0] * norm, b1 = lam[1] * norm, b2 = lam[2] * norm;
+      const VertexOut &v0 = *r.v[0], &v1 = *r.v[1], &v2 = *r.v[2];
+      auto interp = [&](const float* f0, const float* f1, const float* f2, int n, float* dst) {
+        for (int c = 0; c < n; ++c) dst[c] = b0 * f0[c] + b1 * f1[c] + b2 * f2[c];
+      };
+      if (!s.lit) {
+        interp(v0.color, v1.color, v2.color, 4, out);
+        for (int c = 0; c < 4; ++c) out[c] = clamp01(out[c]);
+        continue;
+      }
+      if (s.shading == ShadingMode::kGouraud) {
+        const bool back = r.back && s.two_sided;
+        float prim[4], sec[3];
+        interp(back ? v0.back_lit : v0.lit, back ? v1.back_lit : v1.lit, back ? v2.back_lit : v2.lit, 4, prim);
+        interp(back ? v0.back_lit_spec : v0.lit_spec, back ? v1.back_lit_spec : v1.lit_spec,
+               back ? v2.back_lit_spec : v2.lit_spec, 3, sec);
+        for (int c = 0; c < 3; ++c) out[c] = clamp01(prim[c] + sec[c]);
+        out[3] = clamp01(prim[3]);
+        continue;
+      }
+      // Phong: interpolate position and normal, renormalize, light per pixel.
+      const bool back = r.back && s.two_sided;
+      if (batch > 0 && (batch_state != state_index || batch_back != back || batch == ShadeScratch::kCapacity))
+        flush();
+      batch_state = state_index;
+      batch_back = back;
+      float p[3], n[3], col[4];
+      interp(v0.eye, v1.eye, v2.eye, 3, p);
+      interp(v0.normal, v1.normal, v2.normal, 3, n);
+      interp(v0.color, v1.color, v2.color, 4, col);
+      float len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+      float inv_len = len2 > 0.0f ? 1.0f / std::sqrt(len2) : 0.0f;
+      if (back) inv_len = -inv_len;
+      k.px[batch] = p[0];
+      k.py[batch] = p[1];
+      k.pz[batch] = p[2];
+      k.nx[batch] = n[0] * inv_len;
+      k.ny[batch] = n[1] * inv_len;
+      k.nz[batch] = n[2] * inv_len;
+      for (int c = 0; c < 4; ++c) k.col[c][batch] = col[c];
+      ts.batch_pixel[batch] = static_cast<std::uint16_t>(i);
+      ++batch;
+    }
+  }
+  flush();
+  store_tile(target, depth, x0, y0, w, h, ts);
+}
+
+void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float* depth) {
+  if (target.width < 1 || target.height < 1 || target.width > kMaxImageSide ||
+      target.height > kMaxImageSide)
+    throw LimitError("render target size is outside 1.." + std::to_string(kMaxImageSide));
+  const int threads = pool.size();
+  while (static_cast<int>(shade_scratch.size()) < threads)
+    shade_scratch.push_back(std::make_unique<ShadeScratch>());
+  while (static_cast<int>(tile_scratch.size()) < threads)
+    tile_scratch.push_back(std::make_unique<TileScratch>());
+  flat_scratch.resize(threads);
+
+  for (const Draw& d : frame.draws) {
+    if (d.state >= frame.states.size()) throw Error("draw refers to a missing state");
+    const DrawGeometry& g = d.geometry;
+    const std::size_t nv = g.positions.size();
+    if ((!g.normals.empty() && g.normals.size() != nv) || (!g.colors.empty() && g.colors.size() != nv) ||
+        (!g.texcoords.empty() && g.texcoords.size() != nv) || g.indices.size() % 3 != 0)
+      throw Error("draw has inconsistent vertex attributes");
+    for (std::uint32_t i : g.indices)
+      if (i >= nv) throw Error("draw index out of range");
+  }
+
+  // 1. Vertex stage, in chunks of vertices across all draws.
+  vertices.resize(frame.draws.size());
+  struct VertexJob {
+    int draw, begin, end;
+  };
+  std::vector<VertexJob> vjobs;
+  for (std::size_t d = 0; d < frame.draws.size(); ++d) {
+    const int nv = static_cast<int>(frame.draws[d].geometry.positions.size());
+    vertices[d].resize(nv);
+    for (int b = 0; b < nv; b += kVerticesPerChunk)
+      vjobs.push_back({static_cast<int>(d), b, std::min(nv, b + kVerticesPerChunk)});
+  }
+  pool.parallel_for(static_cast<int>(vjobs.size()), [&](int j, int worker) {
+    const VertexJob& job = vjobs[j];
+    run_vertices(frame, frame.draws[job.draw], job.begin, job.end, vertices[job.draw].data() + job.begin,
+                 *shade_scratch[worker]);
+  });
+
+  // 2. Clipping, setup and binning, in chunks of triangles.
+  std::size_t chunk_count = 0;
+  for (const Draw& d : frame.draws)
+    chunk_count += (d.geometry.indices.size() / 3 + kTrianglesPerChunk - 1) / kTrianglesPerChunk;
+  if (chunk_count > kMaxChunks)
+    throw LimitError("frame has more than " + std::to_string(std::size_t(kMaxChunks) * kTrianglesPerChunk) +
+                     " triangles");
+  chunks.resize(chunk_count);
+  {
+    std::size_t c = 0;
+    for (std::size_t d = 0; d < frame.draws.size(); ++d) {
+      const int nt = static_cast<int>(frame.draws[d].geometry.indices.size() / 3);
+      for (int b = 0; b < nt; b += kTrianglesPerChunk) {
+        Chunk& ch = chunks[c++];
+        ch.draw = static_cast<std::uint32_t>(d);
+        ch.first = b;
+        ch.count = std::min(kTrianglesPerChunk, nt - b);
+      }
+    }
+  }
+
+  SetupContext ctx;
+  ctx.frame = &frame;
+  ctx.target_width = target.width;
+  ctx.target_height = target.height;
+  const Viewport& vp = frame.viewport;
+  const int vw = vp.width > 0 ? vp.width : target.width;
+  const int vh = vp.height > 0 ? vp.height : target.height;
+  ctx.vp_x = static_cast<float>(vp.x);
+  ctx.vp_y = static_cast<float>(vp.y);
+  ctx.vp_w = static_cast<float>(vw);
+  ctx.vp_h = static_cast<float>(vh);
+  // Scissor to the viewport, in raster space (y down).
+  ctx.scissor_x0 = std::clamp(vp.x, 0, target.width);
+  ctx.scissor_x1 = std::clamp(vp.x + vw, 0, target.width);
+  ctx.scissor_y0 = std::clamp(target.height - (vp.y + vh), 0, target.height);
+  ctx.scissor_y1 = std::clamp(target.height - vp.y, 0, target.height);
+  ctx.tiles_x = (target.width + kTileSize - 1) / kTileSize;
+  const ClipPlanes planes =
+      make_clip_planes(1.0f + 2.0f * kGuardBandPixels / ctx.vp_w, 1.0f + 2.0f * kGuardBandPixels / ctx.vp_h);
+
+  pool.parallel_for(static_cast<int>(chunks.size()), [&](int ci, int worker) {
+    Chunk& chunk = chunks[ci];
+    chunk.records.clear();
+    chunk.clipped.clear();
+    const Draw& draw = frame.draws[chunk.draw];
+    SetupContext local = ctx;
+    local.state = &frame.states[draw.state];
+    const VertexOut* verts = vertices[chunk.draw].data();
+    std::vector<FlatColors>& flat = flat_scratch[worker];
+    const bool is_flat = local.state->shading == ShadingMode::kFlat;
+    if (is_flat) flat_colors(*local.state, draw, verts, chunk.first, chunk.count, flat, *shade_scratch[worker]);
+    const auto& idx = draw.geometry.indices;
+    for (int t = 0; t < chunk.count; ++t) {
+      const std::uint32_t* tri = &idx[3 * (chunk.first + t)];
+      const VertexOut* a = &verts[tri[0]];
+      const VertexOut* b = &verts[tri[1]];
+      const VertexOut* c = &verts[tri[2]];
+      bool finite = true;
+      for (const VertexOut* v : {a, b, c})
+        for (float f : v->clip) finite = finite && std::isfinite(f);
+      if (!finite) continue;
+      unsigned ca = outcode(planes, a->clip), cb = outcode(planes, b->clip), cc = outcode(planes, c->clip);
+      if (ca & cb & cc) continue;  // all outside one plane
+      const FlatColors* fc = is_flat ? &flat[t] : nullptr;
+      if ((ca | cb | cc) == 0)
+        setup_triangle(local, a, b, c, fc, chunk);
+      else
+        clip_and_setup(local, planes, ca | cb | cc, a, b, c, fc, chunk);
+    }
+    bin_chunk(local, chunk);
+  });
+
+  // 3. Tiles: visibility, shading, store.
+  const int tiles_y = (target.height + kTileSize - 1) / kTileSize;
+  pool.parallel_for(ctx.tiles_x * tiles_y, [&](int tile, int worker) {
+    run_tile(frame, ctx, target, depth, tile, *tile_scratch[worker]);
+  });
+}
+
+}  // namespace softlight

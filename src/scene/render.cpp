@@ -1,1 +1,110 @@
-// placeholder
+#include <cmath>
+#include <string>
+
+#include "lighting/lighting.hpp"
+#include "raster/frame.hpp"
+#include "raster/pipeline.hpp"
+#include "softlight/error.hpp"
+#include "softlight/scene.hpp"
+
+namespace softlight {
+
+Object& Scene::add(Mesh mesh, const Material& material, const Mat4& world_from_model) {
+  Object o;
+  o.mesh = std::make_shared<const Mesh>(std::move(mesh));
+  o.material = material;
+  o.world_from_model = world_from_model;
+  objects.push_back(std::move(o));
+  return objects.back();
+}
+
+namespace {
+
+void check_camera(const Camera& c) {
+  auto finite = [](Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  if (!finite(c.position) || !finite(c.target) || !finite(c.up))
+    throw InputError("camera position, target and up must be finite");
+  if (length(cross(c.target - c.position, c.up)) == 0.0f)
+    throw InputError("camera up must not be parallel to the view direction (or zero)");
+  if (!(c.near_plane > 0.0f) || !(c.far_plane > c.near_plane) || !std::isfinite(c.far_plane))
+    throw InputError("camera needs 0 < near < far");
+  if (c.projection == Projection::kPerspective && !(c.fov_y_degrees > 0.0f && c.fov_y_degrees < 180.0f))
+    throw InputError("camera fov_y must be between 0 and 180 degrees");
+  if (c.projection == Projection::kOrthographic && !(c.height > 0.0f && std::isfinite(c.height)))
+    throw InputError("orthographic camera height must be positive");
+}
+
+// Positions as (x, y, z, 1) for the pipeline, which takes homogeneous positions.
+std::vector<Vec4> homogeneous(const std::vector<Vec3>& p) {
+  std::vector<Vec4> out(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) out[i] = to_vec4(p[i], 1.0f);
+  return out;
+}
+
+}  // namespace
+
+Image render(const Scene& scene, const RenderOptions& options) {
+  if (options.width < 1 || options.height < 1 || options.width > kMaxImageSide ||
+      options.height > kMaxImageSide)
+    throw LimitError("image size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+                     " is outside 1.." + std::to_string(kMaxImageSide) + " per side");
+  check_camera(scene.camera);
+  Image image(options.width, options.height, options.format);
+
+  const Mat4 eye_from_world = scene.camera.eye_from_world();
+  Frame frame;
+  frame.clip_from_eye =
+      scene.camera.clip_from_eye(static_cast<float>(options.width) / static_cast<float>(options.height));
+  frame.clear_color_value = options.background;
+
+  LightingModel model;
+  model.scene_ambient = scene.ambient;
+  model.reflection = options.reflection;
+  model.viewer = options.viewer;
+  for (const Light& l : scene.lights) model.lights.push_back(to_eye_light(l, eye_from_world));
+
+  std::vector<std::vector<Vec4>> positions;
+  positions.reserve(scene.objects.size());
+  for (const Object& o : scene.objects) {
+    if (!o.mesh) throw InputError("scene object has no mesh");
+    o.mesh->validate();
+    DrawState s;
+    s.lighting = model;
+    s.front = o.material;
+    s.back = o.back_material.value_or(o.material);
+    s.shading = options.shading;
+    s.flat_point = options.flat_point;
+    s.two_sided = options.two_sided;
+    s.separate_specular = options.separate_specular;
+    s.cull = options.cull;
+    s.normalize_normals = options.normalize_normals;
+    s.color_material = o.mesh->colors.empty() ? ColorMaterial::kNone : ColorMaterial::kAmbientAndDiffuse;
+    positions.push_back(homogeneous(o.mesh->positions));
+    Draw d;
+    d.geometry.positions = positions.back();
+    d.geometry.normals = o.mesh->normals;
+    d.geometry.colors = o.mesh->colors;
+    d.geometry.texcoords = o.mesh->texcoords;
+    d.geometry.indices = o.mesh->indices;
+    d.eye_from_model = eye_from_world * o.world_from_model;
+    d.eye_from_model_normal = normal_matrix(d.eye_from_model);
+    d.state = static_cast<std::uint32_t>(frame.states.size());
+    frame.states.push_back(std::move(s));
+    frame.draws.push_back(d);
+  }
+
+  std::vector<float> depth(static_cast<std::size_t>(options.width) * options.height, 1.0f);
+  ColorTarget target;
+  target.data = image.data();
+  target.width = options.width;
+  target.height = options.height;
+  target.row_stride = static_cast<std::ptrdiff_t>(image.row_bytes());
+  target.format = options.format == PixelFormat::kRgba8 ? TargetFormat::kRgba8 : TargetFormat::kRgba32f;
+  target.gamma = options.gamma;
+  target.clamp = false;
+  Pipeline pipeline(options.threads);
+  pipeline.render(frame, target, depth.data());
+  return image;
+}
+
+}  // namespace softlight

@@ -1,0 +1,93 @@
+// A Frame is what the pipeline consumes (DESIGN.md, "Layers and data flow"): the
+// projection, and an ordered list of draws, each with its geometry, transforms and a
+// snapshot of the state it was issued with. The scene front end and the GL front end
+// both build Frames; neither holds rendering code of its own.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "lighting/lighting.hpp"
+#include "softlight/image.hpp"
+#include "softlight/material.hpp"
+#include "softlight/math.hpp"
+#include "softlight/render.hpp"
+
+namespace softlight {
+
+// Everything about how a draw is lit and tested that is fixed for the whole draw.
+struct DrawState {
+  LightingModel lighting;  // lights already in eye space
+  Material front;
+  Material back;  // used for back faces when two_sided
+  bool lit = true;  // false: the vertex colour as it is (glDisable(GL_LIGHTING))
+  ShadingMode shading = ShadingMode::kPhong;
+  FlatPoint flat_point = FlatPoint::kCentroid;
+  bool two_sided = false;
+  bool separate_specular = false;
+  ColorMaterial color_material = ColorMaterial::kNone;
+  CullMode cull = CullMode::kNone;
+  // Which window-space winding is the front: counter-clockwise in GL's y-up window
+  // coordinates (glFrontFace(GL_CCW)) unless false.
+  bool front_ccw = true;
+  bool depth_test = true;
+  DepthTest depth_func = DepthTest::kLess;
+  bool depth_write = true;
+  bool normalize_normals = true;  // renormalize transformed normals (GL_NORMALIZE)
+  float normal_scale = 1.0f;      // uniform factor applied to transformed normals (GL_RESCALE_NORMAL)
+  Vec4 color{1, 1, 1, 1};         // the colour of vertices that have none
+  Vec3 normal{0, 0, 1};           // the normal of vertices that have none (model space)
+};
+
+// Non-owning views of a draw's vertex data. `positions` holds (x, y, z, w) in model
+// space; `normals`, `colors` and `texcoords` are empty or one per position. Triangles
+// are `indices` taken three at a time; flat shading at the provoking vertex uses the
+// third index of each triangle (front ends order indices so that holds).
+struct DrawGeometry {
+  std::span<const Vec4> positions;
+  std::span<const Vec3> normals;
+  std::span<const Vec4> colors;
+  std::span<const Vec2> texcoords;
+  std::span<const std::uint32_t> indices;
+};
+
+struct Draw {
+  DrawGeometry geometry;
+  Mat4 eye_from_model;
+  Mat3 eye_from_model_normal;  // inverse-transpose of eye_from_model's upper 3x3
+  std::uint32_t state = 0;     // index into Frame::states
+};
+
+struct Viewport {
+  int x = 0, y = 0;           // lower-left corner in GL window coordinates (y up)
+  int width = 0, height = 0;  // 0 means the whole target
+  float depth_near = 0.0f, depth_far = 1.0f;  // glDepthRange
+};
+
+struct Frame {
+  Mat4 clip_from_eye;
+  Viewport viewport;
+  std::vector<DrawState> states;
+  std::vector<Draw> draws;
+  bool clear_color = true;
+  Vec4 clear_color_value{0, 0, 0, 1};
+  bool clear_depth = true;
+  float clear_depth_value = 1.0f;
+};
+
+// Pixel layouts the pipeline can write (OSMesa's formats among them).
+enum class TargetFormat { kRgba8, kBgra8, kArgb8, kRgb8, kBgr8, kRgba32f };
+
+// Where a frame's colours go. Row 0 of `data` is the top of the picture; a bottom-up
+// buffer passes its last row and a negative stride.
+struct ColorTarget {
+  std::uint8_t* data = nullptr;
+  int width = 0, height = 0;
+  std::ptrdiff_t row_stride = 0;  // bytes from one row to the next (down the picture)
+  TargetFormat format = TargetFormat::kRgba8;
+  Gamma gamma = Gamma::kLinear;
+  bool clamp = true;  // float targets: clamp to [0, 1]
+};
+
+}  // namespace softlight

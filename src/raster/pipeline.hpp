@@ -1,0 +1,42 @@
+// The rendering pipeline: vertex stage, clipping, triangle setup, binning into screen
+// tiles, then per tile visibility (depth and which triangle covers each pixel) and
+// shading of each visible pixel once.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "raster/frame.hpp"
+
+namespace softlight {
+
+class ThreadPool;
+
+// Side of the square screen tiles that are the unit of parallel work.
+constexpr int kTileSize = 64;
+// Sub-pixel precision of the fixed-point rasterizer: 1/256 pixel.
+constexpr int kSubpixelBits = 8;
+// Vertices may lie this many pixels outside the viewport before triangles are clipped
+// at the guard band (the rest of the clipping is done by the edge functions).
+constexpr float kGuardBandPixels = 16384.0f;
+
+class Pipeline {
+ public:
+  // threads <= 0: one per core.
+  explicit Pipeline(int threads = 0);
+  ~Pipeline();
+  Pipeline(const Pipeline&) = delete;
+  Pipeline& operator=(const Pipeline&) = delete;
+
+  int threads() const;
+
+  // Renders `frame` into `color` and `depth` (width * height floats, row 0 at the top,
+  // window depth in [0, 1]). Both targets are read where the frame does not clear them.
+  void render(const Frame& frame, const ColorTarget& color, float* depth);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace softlight
