@@ -1,1 +1,1 @@
-# tests for src/raster
+softlight_test(raster_test unit raster_test.cpp)
