@@ -1,1 +1,1 @@
-# tests for src/scene
+softlight_test(scene_test unit shading_test.cpp)
