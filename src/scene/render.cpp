@@ -65,9 +65,19 @@ Image render(const Scene& scene, const RenderOptions& options) {
 
   std::vector<std::vector<Vec4>> positions;
   positions.reserve(scene.objects.size());
-  for (const Object& o : scene.objects) {
-    if (!o.mesh) throw InputError("scene object has no mesh");
-    o.mesh->validate();
+  // Meshes without normals get smooth ones, made here on a copy.
+  std::vector<std::shared_ptr<const Mesh>> generated;
+  for (const Object& object : scene.objects) {
+    if (!object.mesh) throw InputError("scene object has no mesh");
+    object.mesh->validate();
+    const Mesh* mesh = object.mesh.get();
+    if (mesh->normals.empty()) {
+      auto with_normals = std::make_shared<Mesh>(*mesh);
+      generate_smooth_normals(*with_normals);
+      generated.push_back(with_normals);
+      mesh = with_normals.get();
+    }
+    const Object& o = object;
     DrawState s;
     s.lighting = model;
     s.front = o.material;
@@ -78,14 +88,14 @@ Image render(const Scene& scene, const RenderOptions& options) {
     s.separate_specular = options.separate_specular;
     s.cull = options.cull;
     s.normalize_normals = options.normalize_normals;
-    s.color_material = o.mesh->colors.empty() ? ColorMaterial::kNone : ColorMaterial::kAmbientAndDiffuse;
-    positions.push_back(homogeneous(o.mesh->positions));
+    s.color_material = mesh->colors.empty() ? ColorMaterial::kNone : ColorMaterial::kAmbientAndDiffuse;
+    positions.push_back(homogeneous(mesh->positions));
     Draw d;
     d.geometry.positions = positions.back();
-    d.geometry.normals = o.mesh->normals;
-    d.geometry.colors = o.mesh->colors;
-    d.geometry.texcoords = o.mesh->texcoords;
-    d.geometry.indices = o.mesh->indices;
+    d.geometry.normals = mesh->normals;
+    d.geometry.colors = mesh->colors;
+    d.geometry.texcoords = mesh->texcoords;
+    d.geometry.indices = mesh->indices;
     d.eye_from_model = eye_from_world * o.world_from_model;
     d.eye_from_model_normal = normal_matrix(d.eye_from_model);
     d.state = static_cast<std::uint32_t>(frame.states.size());
