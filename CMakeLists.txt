@@ -37,3 +37,8 @@ if(SOFTLIGHT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+option(SOFTLIGHT_BUILD_BENCH "Build the benchmarks" ON)
+if(SOFTLIGHT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,6 +1,7 @@
 // Indexed triangle meshes, normal generation and procedural shapes.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -30,14 +31,20 @@ enum class NormalWeighting {
 };
 
 // Replaces the normals with smooth per-vertex normals: the weighted average of the
-// normals of the faces that share each vertex (by index), normalized.
+// normals of the faces that share each vertex (by index, so vertices duplicated at a
+// seam keep separate normals), normalized. Degenerate faces contribute nothing; a
+// vertex whose sum cancels takes the normal of its first non-degenerate face, and a
+// vertex with none gets (0, 0, 1).
 void generate_smooth_normals(Mesh& mesh, NormalWeighting weighting = NormalWeighting::kArea);
 // Makes the mesh flat-shaded: every triangle gets its own three vertices, each with
 // the face normal normalize((p1 - p0) x (p2 - p0)). Texcoords and colours are kept.
 void generate_flat_normals(Mesh& mesh);
 
 // Procedural shapes, centred on the origin, with smooth normals (flat for the cube's
-// faces and the caps) and texture coordinates in [0, 1].
+// faces and the caps) and texture coordinates in [0, 1] with v = 0 at the bottom (the
+// OpenGL convention): u grows counter-clockwise around +y, v grows with y. Invalid
+// arguments (too few segments, non-positive or non-finite sizes, more than 2^26
+// vertices) throw InputError.
 Mesh make_uv_sphere(float radius, int segments, int rings);
 // A plane in y = 0 facing +y, size_x by size_z, split into div_x by div_z quads.
 Mesh make_plane(float size_x, float size_z, int div_x, int div_z);
@@ -45,7 +52,8 @@ Mesh make_cube(float size);
 // Cylinder and cone along y, from y = -height/2 to +height/2, with caps.
 Mesh make_cylinder(float radius, float height, int segments);
 Mesh make_cone(float radius, float height, int segments);
-// Torus in the xz plane: major radius to the tube's centre, minor radius of the tube.
+// Torus in the xz plane: major radius to the tube's centre, minor radius of the tube
+// (a minor radius >= the major one gives a self-intersecting spindle torus).
 Mesh make_torus(float major_radius, float minor_radius, int major_segments, int minor_segments);
 
 }  // namespace softlight
