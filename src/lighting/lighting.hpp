@@ -76,10 +76,11 @@ PointTerms shade_point(const LightingModel& model, const Material& material, Vec
                        Vec4 color = {1, 1, 1, 1});
 
 // x^a for x in [0, 1] and a in [0, 128], through exp2(a * log2(x)) with polynomial
-// log2 and exp2. Its relative error is below 2e-6 over that domain (measured by
-// tests/lighting/fast_pow_test.cpp against std::pow on a dense sweep), so a
-// specular term of at most 1 differs from std::pow by less than 1/255 by a
-// factor of more than 1000. fast_pow(0, 0) = 1 as std::pow gives.
+// log2 and exp2. Measured against std::pow on a dense sweep of 508,290 (x, a) pairs
+// (tests/lighting/fast_pow_test.cpp): the absolute error is below 2e-7 and the relative
+// error below 3e-6 wherever x^a > 1e-6. A specular or spot term of at most 1 therefore
+// differs from std::pow's by less than 1/255 by a factor of more than 10,000.
+// fast_pow(x, 0) and fast_pow(1, a) are exactly 1; fast_pow(0, a > 0) is 0.
 float fast_pow(float x, float a);
 
 }  // namespace softlight

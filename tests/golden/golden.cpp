@@ -18,7 +18,7 @@
 #error "SOFTLIGHT_TEST_OUTPUT_DIR must be defined (see tests/golden/CMakeLists.txt)"
 #endif
 
-namespace softlight::testing {
+namespace softlight::test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -207,4 +207,4 @@ Comparison compare(const Image& actual, const Image& golden, int tolerance) {
   return ::testing::AssertionFailure() << message.str();
 }
 
-}  // namespace softlight::testing
+}  // namespace softlight::test

@@ -14,7 +14,7 @@
 
 #include "softlight/image.hpp"
 
-namespace softlight::testing {
+namespace softlight::test {
 
 struct GoldenOptions {
   // Largest per-channel difference (R, G, B or A) still counted as equal, in 1/255 units.
@@ -39,4 +39,4 @@ struct GoldenOptions {
                                           GoldenOptions options = {},
                                           const std::string& golden_dir = "");
 
-}  // namespace softlight::testing
+}  // namespace softlight::test

@@ -12,7 +12,7 @@
 #include "softlight/demo.hpp"
 #include "softlight/scene.hpp"
 
-namespace softlight::testing {
+namespace softlight::test {
 namespace {
 
 const GoldenOptions kTolerance{2, 0.001};
@@ -121,4 +121,4 @@ TEST(Determinism, FloatOutputIsBitIdenticalAcrossThreadCounts) {
 }
 
 }  // namespace
-}  // namespace softlight::testing
+}  // namespace softlight::test

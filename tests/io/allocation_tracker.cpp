@@ -21,9 +21,9 @@ void* operator new(std::size_t size) {
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
-namespace softlight::testing {
+namespace softlight::test {
 
 void reset_largest_allocation() { g_largest.store(0, std::memory_order_relaxed); }
 std::size_t largest_allocation() { return g_largest.load(std::memory_order_relaxed); }
 
-}  // namespace softlight::testing
+}  // namespace softlight::test

@@ -5,9 +5,9 @@
 
 #include <cstddef>
 
-namespace softlight::testing {
+namespace softlight::test {
 
 void reset_largest_allocation();
 std::size_t largest_allocation();  // bytes, since the last reset
 
-}  // namespace softlight::testing
+}  // namespace softlight::test

@@ -15,7 +15,7 @@
 
 #include "softlight/png.hpp"
 
-namespace softlight::testing {
+namespace softlight::test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -228,4 +228,4 @@ TEST_F(GoldenHarness, DefaultGoldenDirIsTheSourceTree) {
 }
 
 }  // namespace
-}  // namespace softlight::testing
+}  // namespace softlight::test

@@ -450,9 +450,9 @@ TEST(Png, RejectsCorruptedBytes) {
 
 TEST(Png, RejectsHugeHeaderBeforeAllocating) {
   const Bytes png = crafted_png(0x7FFFFFFF, 0x7FFFFFFF);
-  testing::reset_largest_allocation();
+  test::reset_largest_allocation();
   expect_rejected(png, "PNG is 2147483647x2147483647 pixels; the limit is 16384 per side");
-  EXPECT_LT(testing::largest_allocation(), std::size_t{1} << 20);
+  EXPECT_LT(test::largest_allocation(), std::size_t{1} << 20);
 }
 
 TEST(Png, RejectsOneSideOverLimit) {
@@ -463,9 +463,9 @@ TEST(Png, RejectsOneSideOverLimit) {
 TEST(Png, RejectsSizeTheDataCannotHoldBeforeAllocating) {
   // 16384 x 16384 is within the limit but would be 1 GiB of RGBA; 11 bytes of deflate
   // data can inflate to at most about 11 KiB.
-  testing::reset_largest_allocation();
+  test::reset_largest_allocation();
   expect_rejected(crafted_png(16384, 16384), "truncated PNG data");
-  EXPECT_LT(testing::largest_allocation(), std::size_t{1} << 20);
+  EXPECT_LT(test::largest_allocation(), std::size_t{1} << 20);
 }
 
 TEST(Png, RejectsBadCrc) {

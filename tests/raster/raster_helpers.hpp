@@ -6,7 +6,7 @@
 #include "raster/frame.hpp"
 #include "raster/pipeline.hpp"
 
-namespace softlight::testing {
+namespace softlight::test {
 
 // A float RGBA render target with its depth buffer.
 struct Target {
@@ -66,4 +66,4 @@ inline void render_clip_draws(Target& target, const std::vector<ClipDraw>& draws
   pipeline.render(frame, target.view(), target.depth.data());
 }
 
-}  // namespace softlight::testing
+}  // namespace softlight::test

@@ -6,7 +6,7 @@
 
 #include "raster/raster_helpers.hpp"
 
-namespace softlight::testing {
+namespace softlight::test {
 namespace {
 
 constexpr int kW = 64, kH = 48;
@@ -268,4 +268,4 @@ TEST(Rasterizer, NonFiniteVerticesAreDropped) {
 }
 
 }  // namespace
-}  // namespace softlight::testing
+}  // namespace softlight::test
