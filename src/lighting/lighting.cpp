@@ -1,21 +1,9 @@
 #include "lighting/lighting.hpp"
 
 #include "lighting/fast_pow.hpp"
+#include "lighting/kernels.hpp"
 
 namespace softlight {
-
-namespace generic {
-void shade(const LightingModel&, const Material&, ColorMaterial, const ShadePoints&,
-           const ShadeTerms&);
-}
-namespace avx2 {
-void shade(const LightingModel&, const Material&, ColorMaterial, const ShadePoints&,
-           const ShadeTerms&);
-}
-namespace avx512 {
-void shade(const LightingModel&, const Material&, ColorMaterial, const ShadePoints&,
-           const ShadeTerms&);
-}
 
 namespace {
 using ShadeFn = void (*)(const LightingModel&, const Material&, ColorMaterial, const ShadePoints&,

@@ -10,24 +10,11 @@
 #include <random>
 #include <vector>
 
+#include "lighting/kernels.hpp"
 #include "lighting/lighting.hpp"
 #include "lighting_checks.hpp"
 
 namespace softlight {
-
-// The per-ISA kernels behind shade() (src/lighting/lighting.cpp dispatches to one).
-namespace generic {
-void shade(const LightingModel&, const Material&, ColorMaterial, const ShadePoints&,
-           const ShadeTerms&);
-}
-namespace avx2 {
-void shade(const LightingModel&, const Material&, ColorMaterial, const ShadePoints&,
-           const ShadeTerms&);
-}
-namespace avx512 {
-void shade(const LightingModel&, const Material&, ColorMaterial, const ShadePoints&,
-           const ShadeTerms&);
-}
 
 namespace {
 
