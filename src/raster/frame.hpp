@@ -16,6 +16,12 @@
 
 namespace softlight {
 
+// A rectangle in GL window coordinates: lower-left corner (x, y), y up.
+struct WindowRect {
+  int x = 0, y = 0;
+  int width = 0, height = 0;
+};
+
 // Everything about how a draw is lit and tested that is fixed for the whole draw.
 struct DrawState {
   LightingModel lighting;  // lights already in eye space
@@ -38,13 +44,26 @@ struct DrawState {
   float normal_scale = 1.0f;      // uniform factor applied to transformed normals (GL_RESCALE_NORMAL)
   Vec4 color{1, 1, 1, 1};         // the colour of vertices that have none
   Vec3 normal{0, 0, 1};           // the normal of vertices that have none (model space)
+  float point_size = 1.0f;        // points: side of the square, in pixels (glPointSize)
+  float line_width = 1.0f;        // lines: width in pixels (glLineWidth)
+  bool scissor_test = false;      // discard pixels outside `scissor` (GL_SCISSOR_TEST)
+  WindowRect scissor;
+};
+
+enum class Primitive {
+  kTriangles,  // indices three at a time; flat shading's provoking vertex is the third
+  kLines,      // indices two at a time (segments); the provoking vertex is the second
+  kPoints,     // one index per point
 };
 
 // Non-owning views of a draw's vertex data. `positions` holds (x, y, z, w) in model
-// space; `normals`, `colors` and `texcoords` are empty or one per position. Triangles
-// are `indices` taken three at a time; flat shading at the provoking vertex uses the
-// third index of each triangle (front ends order indices so that holds).
+// space; `normals`, `colors` and `texcoords` are empty or one per position. Primitives
+// are `indices` taken as `primitive` says; front ends turn strips, fans, quads and
+// polygons into these, ordering indices so the provoking vertex comes last. Points and
+// lines are rasterized as squares and parallelograms (GL's non-antialiased rules),
+// are never culled and always count as front-facing.
 struct DrawGeometry {
+  Primitive primitive = Primitive::kTriangles;
   std::span<const Vec4> positions;
   std::span<const Vec3> normals;
   std::span<const Vec4> colors;
@@ -65,7 +84,19 @@ struct Viewport {
   float depth_near = 0.0f, depth_far = 1.0f;  // glDepthRange
 };
 
+// What the frame writes to the colour target: the shaded colour, or one term or buffer
+// for debugging lighting (as grey or colour images, alpha 1).
+enum class FrameOutput {
+  kColor,
+  kAmbient,   // emission + ambient terms (clamped)
+  kDiffuse,   // the diffuse term (clamped)
+  kSpecular,  // the specular term (clamped)
+  kNormal,    // the shading normal in eye space, mapped from [-1, 1] to [0, 1]
+  kDepth,     // window depth as grey (near = black)
+};
+
 struct Frame {
+  FrameOutput output = FrameOutput::kColor;
   Mat4 clip_from_eye;
   Viewport viewport;
   std::vector<DrawState> states;
@@ -74,6 +105,8 @@ struct Frame {
   Vec4 clear_color_value{0, 0, 0, 1};
   bool clear_depth = true;
   float clear_depth_value = 1.0f;
+  // Clears touch only this rectangle when it is not empty (glClear under the scissor test).
+  WindowRect clear_rect;
 };
 
 // Pixel layouts the pipeline can write (OSMesa's formats among them).

@@ -1,0 +1,47 @@
+// Reading mesh files: OBJ (with MTL materials), PLY, STL, glTF 2.0 (.gltf/.glb), OFF.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "softlight/material.hpp"
+#include "softlight/mesh.hpp"
+
+namespace softlight {
+
+// One part of a model: the triangles that share a material.
+struct MeshPart {
+  Mesh mesh;
+  Material material;          // from the file (MTL, glTF, ...), or the OpenGL default
+  std::string material_name;  // empty when the file names none
+  std::string diffuse_map;    // texture file paths (absolute) when the file gives them;
+  std::string specular_map;   // kept for texturing, not yet used by the renderer
+  std::string bump_map;
+};
+
+struct Model {
+  std::vector<MeshPart> parts;
+  Vec3 bounds_min{0, 0, 0}, bounds_max{0, 0, 0};  // over every position of every part
+  std::size_t triangle_count() const;
+};
+
+// Limits checked before memory is committed; exceeding one throws InputError.
+struct MeshLimits {
+  std::size_t max_file_bytes = std::size_t{2} << 30;  // 2 GiB
+  std::size_t max_triangles = 64u << 20;               // 67,108,864
+  std::size_t max_vertices = 64u << 20;
+};
+
+// Loads the model in `path`, choosing the reader by the file's extension (case
+// insensitive): .obj, .ply, .stl, .gltf, .glb, .off. Polygons are triangulated; meshes
+// without normals get smooth normals; every index, count and number the reader returns
+// is checked (see docs/robustness.md) before it is used. Throws InputError naming the
+// file (and the line, where the format has lines) for unreadable, malformed, truncated,
+// empty (no triangles) or oversized input, and for unsupported extensions.
+Model load_model(const std::string& path, const MeshLimits& limits = {});
+
+// The extensions load_model accepts, lower case, with the dot.
+std::vector<std::string> model_extensions();
+
+}  // namespace softlight

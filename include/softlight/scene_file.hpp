@@ -1,0 +1,25 @@
+// The scene file format (JSON), documented in docs/scene-format.md.
+#pragma once
+
+#include <string>
+
+#include "softlight/render.hpp"
+#include "softlight/scene.hpp"
+
+namespace softlight {
+
+struct SceneFile {
+  Scene scene;
+  RenderOptions options;  // from "image" and "shading"; defaults where the file is silent
+};
+
+// Reads and validates a scene file. Relative paths inside it (meshes, textures) resolve
+// against the file's folder. Throws InputError with the file, line and column of the
+// offending value for malformed JSON, unknown keys (with a did-you-mean suggestion),
+// wrong types, out-of-range values and meshes that fail to load.
+SceneFile load_scene_file(const std::string& path);
+
+// The same from text: `name` is used in messages, `base_dir` resolves relative paths.
+SceneFile parse_scene(const std::string& text, const std::string& name, const std::string& base_dir);
+
+}  // namespace softlight
