@@ -42,3 +42,6 @@ option(SOFTLIGHT_BUILD_BENCH "Build the benchmarks" ON)
 if(SOFTLIGHT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Installation and packaging (library, headers, pkg-config, CMake package).
+include(cmake/packaging.cmake OPTIONAL)

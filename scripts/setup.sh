@@ -8,7 +8,10 @@ packages=(
   g++ cmake ninja-build pkg-config
   libpng-dev        # PNG output and texture input
   libcli11-dev      # the softlight command's arguments
-  libgtest-dev libgmock-dev  # tests
+  nlohmann-json3-dev          # scene files
+  libassimp-dev libtinyobjloader-dev  # mesh import
+  libgtest-dev libgmock-dev libbenchmark-dev  # tests, benchmarks
+  libosmesa6-dev libglu1-mesa-dev python3-opengl  # tests only: Mesa is the reference
 )
 
 missing=()

@@ -1,0 +1,1 @@
+# The OpenGL 1.x / GLU / OSMesa front end (libsoftlight-gl).

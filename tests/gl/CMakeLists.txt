@@ -1,0 +1,1 @@
+# GL conformance tests
