@@ -74,7 +74,13 @@ struct ShadeScratch {
   // The shaded colour of point i: primary and secondary combined as GL does. Without
   // separate specular all terms are summed, then clamped; with it the primary colour is
   // clamped first (texturing goes there) and the specular added after.
-  void combined(int i, bool separate_specular, float* rgba) const {
+  // Debug outputs (FrameOutput) take one term instead, alpha 1.
+  void combined(int i, bool separate_specular, FrameOutput output, float* rgba) const {
+    if (const float* const* term = single_term(output)) {
+      for (int c = 0; c < 3; ++c) rgba[c] = clamp01(term[c][i]);
+      rgba[3] = 1.0f;
+      return;
+    }
     for (int c = 0; c < 3; ++c) {
       float primary = amb[c][i] + dif[c][i];
       rgba[c] = separate_specular ? clamp01(clamp01(primary) + spe[c][i])
@@ -83,7 +89,16 @@ struct ShadeScratch {
     rgba[3] = clamp01(alpha[i]);
   }
   // Per-vertex colours, clamped as GL clamps lit vertex colours before interpolation.
-  void vertex_colors(int i, bool separate_specular, float* primary, float* secondary) const {
+  void vertex_colors(int i, bool separate_specular, FrameOutput output, float* primary,
+                     float* secondary) const {
+    if (const float* const* term = single_term(output)) {
+      for (int c = 0; c < 3; ++c) {
+        primary[c] = clamp01(term[c][i]);
+        secondary[c] = 0.0f;
+      }
+      primary[3] = 1.0f;
+      return;
+    }
     for (int c = 0; c < 3; ++c) {
       float p = amb[c][i] + dif[c][i];
       if (separate_specular) {
@@ -96,15 +111,38 @@ struct ShadeScratch {
     }
     primary[3] = clamp01(alpha[i]);
   }
+  // The term a debug output shows, or null for the shaded colour.
+  const float* const* single_term(FrameOutput output) const {
+    switch (output) {
+      case FrameOutput::kAmbient: return term_ptrs(amb);
+      case FrameOutput::kDiffuse: return term_ptrs(dif);
+      case FrameOutput::kSpecular: return term_ptrs(spe);
+      default: return nullptr;
+    }
+  }
+
+ private:
+  mutable const float* ptrs_[3];
+  const float* const* term_ptrs(const float (&t)[3][kCapacity]) const {
+    for (int c = 0; c < 3; ++c) ptrs_[c] = t[c];
+    return ptrs_;
+  }
 };
 
-bool needs_vertex_lighting(const DrawState& s) {
+int vertices_per(Primitive p) { return p == Primitive::kTriangles ? 3 : (p == Primitive::kLines ? 2 : 1); }
+
+// Points and lines are flat-shaded at their provoking vertex whatever FlatPoint says.
+bool flat_at_vertex(const DrawState& s, Primitive p) {
+  return s.flat_point == FlatPoint::kProvokingVertex || p != Primitive::kTriangles;
+}
+
+bool needs_vertex_lighting(const DrawState& s, Primitive p) {
   return s.lit && (s.shading == ShadingMode::kGouraud ||
-                   (s.shading == ShadingMode::kFlat && s.flat_point == FlatPoint::kProvokingVertex));
+                   (s.shading == ShadingMode::kFlat && flat_at_vertex(s, p)));
 }
 
 // Lights vertices [begin, end) of `out` (positions and normals already filled).
-void light_vertices(const DrawState& s, VertexOut* out, int count, ShadeScratch& k) {
+void light_vertices(const DrawState& s, FrameOutput output, VertexOut* out, int count, ShadeScratch& k) {
   for (int side = 0; side < (s.two_sided ? 2 : 1); ++side) {
     const Material& material = side == 0 ? s.front : s.back;
     const float sign = side == 0 ? 1.0f : -1.0f;
@@ -124,9 +162,9 @@ void light_vertices(const DrawState& s, VertexOut* out, int count, ShadeScratch&
       for (int i = 0; i < n; ++i) {
         VertexOut& v = out[base + i];
         if (side == 0)
-          k.vertex_colors(i, s.separate_specular, v.lit, v.lit_spec);
+          k.vertex_colors(i, s.separate_specular, output, v.lit, v.lit_spec);
         else
-          k.vertex_colors(i, s.separate_specular, v.back_lit, v.back_lit_spec);
+          k.vertex_colors(i, s.separate_specular, output, v.back_lit, v.back_lit_spec);
       }
     }
   }
@@ -166,7 +204,7 @@ void run_vertices(const Frame& frame, const Draw& draw, int begin, int end, Vert
       v.uv[1] = g.texcoords[i].y;
     }
   }
-  if (needs_vertex_lighting(s)) light_vertices(s, out, end - begin, scratch);
+  if (needs_vertex_lighting(s, g.primitive)) light_vertices(s, frame.output, out, end - begin, scratch);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -241,6 +279,7 @@ struct SetupContext {
   float vp_x, vp_y, vp_w, vp_h;
   int scissor_x0, scissor_y0, scissor_x1, scissor_y1;  // raster space, exclusive max
   int tiles_x;
+  bool polygon = true;  // false for the quads of points and lines: no facing, no culling
 };
 
 // Flat colours of one source triangle, for both sides.
@@ -282,8 +321,8 @@ void setup_triangle(const SetupContext& ctx, const VertexOut* a, const VertexOut
   if (area == 0) return;
   const DrawState& s = *ctx.state;
   bool ccw_in_gl = area < 0;
-  bool front = ccw_in_gl == s.front_ccw;
-  if ((s.cull == CullMode::kBack && !front) || (s.cull == CullMode::kFront && front)) return;
+  bool front = !ctx.polygon || ccw_in_gl == s.front_ccw;
+  if (ctx.polygon && ((s.cull == CullMode::kBack && !front) || (s.cull == CullMode::kFront && front))) return;
   r.back = !front;
   if (area < 0) {  // orient so that area > 0 and all edge functions are positive inside
     std::swap(r.x[1], r.x[2]);
@@ -354,22 +393,23 @@ void clip_and_setup(const SetupContext& ctx, const ClipPlanes& planes, unsigned 
 
 // Lights the flat faces of a chunk: once per triangle, at the centroid with the
 // geometric face normal, or by taking the provoking vertex's lit colours.
-void flat_colors(const DrawState& s, const Draw& draw, const VertexOut* verts, int first,
-                 int count, std::vector<FlatColors>& out, ShadeScratch& k) {
+void flat_colors(const DrawState& s, FrameOutput output, const Draw& draw, const VertexOut* verts,
+                 int first, int count, std::vector<FlatColors>& out, ShadeScratch& k) {
   out.resize(count);
   const auto& idx = draw.geometry.indices;
+  const int n_verts = vertices_per(draw.geometry.primitive);
   if (!s.lit) {
     for (int t = 0; t < count; ++t) {
-      const VertexOut& pv = verts[idx[3 * (first + t) + 2]];
+      const VertexOut& pv = verts[idx[n_verts * (first + t) + n_verts - 1]];
       FlatColors& f = out[t];
       for (int c = 0; c < 4; ++c) f.front[c] = f.back[c] = pv.color[c];
       for (int c = 0; c < 3; ++c) f.front_spec[c] = f.back_spec[c] = 0.0f;
     }
     return;
   }
-  if (s.flat_point == FlatPoint::kProvokingVertex) {
+  if (flat_at_vertex(s, draw.geometry.primitive)) {
     for (int t = 0; t < count; ++t) {
-      const VertexOut& pv = verts[idx[3 * (first + t) + 2]];
+      const VertexOut& pv = verts[idx[n_verts * (first + t) + n_verts - 1]];
       FlatColors& f = out[t];
       std::copy(pv.lit, pv.lit + 4, f.front);
       std::copy(pv.lit_spec, pv.lit_spec + 3, f.front_spec);
@@ -409,9 +449,9 @@ void flat_colors(const DrawState& s, const Draw& draw, const VertexOut* verts, i
       for (int i = 0; i < n; ++i) {
         FlatColors& f = out[base + i];
         if (side == 0)
-          k.vertex_colors(i, s.separate_specular, f.front, f.front_spec);
+          k.vertex_colors(i, s.separate_specular, output, f.front, f.front_spec);
         else
-          k.vertex_colors(i, s.separate_specular, f.back, f.back_spec);
+          k.vertex_colors(i, s.separate_specular, output, f.back, f.back_spec);
       }
     }
   }
@@ -421,6 +461,68 @@ void flat_colors(const DrawState& s, const Draw& draw, const VertexOut* verts, i
       std::copy(f.front_spec, f.front_spec + 3, f.back_spec);
     }
   }
+}
+
+// Points and lines become quads in clip space (GL's non-antialiased rules, GL 2.1
+// sections 3.3 and 3.4.2): a point is a square of the rounded size centred on the
+// vertex; a line is a parallelogram whose short sides are vertical for x-major lines and
+// horizontal otherwise, of the rounded width. The corners carry their endpoint's
+// attributes, so interpolation along the line stays perspective-correct.
+VertexOut offset_in_pixels(const SetupContext& ctx, const VertexOut& v, float dx, float dy) {
+  VertexOut r = v;
+  r.clip[0] += dx * 2.0f / ctx.vp_w * v.clip[3];
+  r.clip[1] += dy * 2.0f / ctx.vp_h * v.clip[3];
+  return r;
+}
+
+template <typename Emit>
+void expand_point(const SetupContext& ctx, const VertexOut& v, Chunk& chunk, Emit emit) {
+  const float* c = v.clip;
+  // A point whose centre is outside the view volume is discarded entirely.
+  if (!(c[3] > 0.0f) || std::fabs(c[0]) > c[3] || std::fabs(c[1]) > c[3] || std::fabs(c[2]) > c[3]) return;
+  const float h = std::max(1.0f, std::round(ctx.state->point_size)) * 0.5f;
+  chunk.clipped.push_back(offset_in_pixels(ctx, v, -h, -h));
+  const VertexOut* a = &chunk.clipped.back();
+  chunk.clipped.push_back(offset_in_pixels(ctx, v, h, -h));
+  const VertexOut* b = &chunk.clipped.back();
+  chunk.clipped.push_back(offset_in_pixels(ctx, v, h, h));
+  const VertexOut* d = &chunk.clipped.back();
+  chunk.clipped.push_back(offset_in_pixels(ctx, v, -h, h));
+  const VertexOut* e = &chunk.clipped.back();
+  emit(a, b, d);
+  emit(a, d, e);
+}
+
+template <typename Emit>
+void expand_line(const SetupContext& ctx, const VertexOut& v0, const VertexOut& v1, Chunk& chunk, Emit emit) {
+  // Clip the segment at the near, far and w > 0 planes first, so both ends project.
+  float t0 = 0.0f, t1 = 1.0f;
+  const float planes[3][4] = {{0, 0, 1, 1}, {0, 0, -1, 1}, {0, 0, 0, 1}};
+  for (const auto& p : planes) {
+    float d0 = plane_distance(p, v0.clip), d1 = plane_distance(p, v1.clip);
+    if (p[3] == 1 && p[2] == 0) d0 -= 1e-30f, d1 -= 1e-30f;
+    if (d0 < 0 && d1 < 0) return;
+    if (d0 < 0) t0 = std::max(t0, d0 / (d0 - d1));
+    if (d1 < 0) t1 = std::min(t1, d0 / (d0 - d1));
+  }
+  if (t0 >= t1) return;
+  const VertexOut a = t0 > 0 ? lerp(v0, v1, t0) : v0;
+  const VertexOut b = t1 < 1 ? lerp(v0, v1, t1) : v1;
+  const float dx = (b.clip[0] / b.clip[3] - a.clip[0] / a.clip[3]) * ctx.vp_w;
+  const float dy = (b.clip[1] / b.clip[3] - a.clip[1] / a.clip[3]) * ctx.vp_h;
+  const float h = std::max(1.0f, std::round(ctx.state->line_width)) * 0.5f;
+  const bool x_major = std::fabs(dx) >= std::fabs(dy);
+  const float ox = x_major ? 0.0f : h, oy = x_major ? h : 0.0f;
+  chunk.clipped.push_back(offset_in_pixels(ctx, a, -ox, -oy));
+  const VertexOut* a0 = &chunk.clipped.back();
+  chunk.clipped.push_back(offset_in_pixels(ctx, a, ox, oy));
+  const VertexOut* a1 = &chunk.clipped.back();
+  chunk.clipped.push_back(offset_in_pixels(ctx, b, ox, oy));
+  const VertexOut* b1 = &chunk.clipped.back();
+  chunk.clipped.push_back(offset_in_pixels(ctx, b, -ox, -oy));
+  const VertexOut* b0 = &chunk.clipped.back();
+  emit(a0, a1, b1);
+  emit(a0, b1, b0);
 }
 
 void bin_chunk(const SetupContext& ctx, Chunk& chunk) {
@@ -522,15 +624,21 @@ namespace {
 
 void load_tile(const Frame& frame, const ColorTarget& t, const float* depth, int x0, int y0, int w,
                int h, TileScratch& ts) {
+  // The cleared rectangle in raster space (everything when clear_rect is empty).
+  const WindowRect& cr = frame.clear_rect;
+  const bool whole = cr.width <= 0 || cr.height <= 0;
+  const int cx0 = whole ? 0 : cr.x, cx1 = whole ? t.width : cr.x + cr.width;
+  const int cy0 = whole ? 0 : t.height - (cr.y + cr.height), cy1 = whole ? t.height : t.height - cr.y;
   for (int y = 0; y < h; ++y) {
     const std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
     for (int x = 0; x < w; ++x) {
       int i = y * kTileSize + x;
       ts.id[i] = kNoTriangle;
-      ts.depth[i] = frame.clear_depth ? frame.clear_depth_value
-                                      : depth[static_cast<std::size_t>(y0 + y) * t.width + x0 + x];
+      const bool in_clear = x0 + x >= cx0 && x0 + x < cx1 && y0 + y >= cy0 && y0 + y < cy1;
+      ts.depth[i] = frame.clear_depth && in_clear ? frame.clear_depth_value
+                                                  : depth[static_cast<std::size_t>(y0 + y) * t.width + x0 + x];
       float* c = ts.color[i];
-      if (frame.clear_color) {
+      if (frame.clear_color && in_clear) {
         c[0] = frame.clear_color_value.x;
         c[1] = frame.clear_color_value.y;
         c[2] = frame.clear_color_value.z;
@@ -683,7 +791,7 @@ void Pipeline::Impl::run_tile(const Frame& frame, const SetupContext& ctx, const
     const DrawState& s = frame.states[batch_state];
     shade(s.lighting, batch_back && s.two_sided ? s.back : s.front, s.color_material,
           k.points(batch), k.terms());
-    for (int b = 0; b < batch; ++b) k.combined(b, s.separate_specular, ts.color[ts.batch_pixel[b]]);
+    for (int b = 0; b < batch; ++b) k.combined(b, s.separate_specular, frame.output, ts.color[ts.batch_pixel[b]]);
     batch = 0;
   };
   for (int py = 0; py < h; ++py) {
@@ -696,7 +804,12 @@ void Pipeline::Impl::run_tile(const Frame& frame, const SetupContext& ctx, const
       const std::uint32_t state_index = frame.draws[chunk.draw].state;
       const DrawState& s = frame.states[state_index];
       float* out = ts.color[i];
-      if (s.shading == ShadingMode::kFlat) {
+      if (frame.output == FrameOutput::kDepth) {
+        out[0] = out[1] = out[2] = ts.depth[i];
+        out[3] = 1.0f;
+        continue;
+      }
+      if (s.shading == ShadingMode::kFlat && frame.output != FrameOutput::kNormal) {
         for (int c = 0; c < 3; ++c) out[c] = clamp01(r.flat[c] + r.flat_spec[c]);
         out[3] = clamp01(r.flat[3]);
         continue;
@@ -717,9 +830,20 @@ void Pipeline::Impl::run_tile(const Frame& frame, const SetupContext& ctx, const
       auto interp = [&](const float* f0, const float* f1, const float* f2, int n, float* dst) {
         for (int c = 0; c < n; ++c) dst[c] = b0 * f0[c] + b1 * f1[c] + b2 * f2[c];
       };
+      if (frame.output == FrameOutput::kNormal) {
+        float n[3];
+        interp(v0.normal, v1.normal, v2.normal, 3, n);
+        Vec3 unit = normalize({n[0], n[1], n[2]});
+        if (r.back && s.two_sided) unit = -unit;
+        out[0] = unit.x * 0.5f + 0.5f;
+        out[1] = unit.y * 0.5f + 0.5f;
+        out[2] = unit.z * 0.5f + 0.5f;
+        out[3] = 1.0f;
+        continue;
+      }
       if (!s.lit) {
         interp(v0.color, v1.color, v2.color, 4, out);
-        for (int c = 0; c < 4; ++c) out[c] = clamp01(out[c]);
+        for (int c = 0; c < 4; ++c) out[c] = frame.output == FrameOutput::kColor ? clamp01(out[c]) : 0.0f;
         continue;
       }
       if (s.shading == ShadingMode::kGouraud) {
@@ -776,7 +900,7 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
     const DrawGeometry& g = d.geometry;
     const std::size_t nv = g.positions.size();
     if ((!g.normals.empty() && g.normals.size() != nv) || (!g.colors.empty() && g.colors.size() != nv) ||
-        (!g.texcoords.empty() && g.texcoords.size() != nv) || g.indices.size() % 3 != 0)
+        (!g.texcoords.empty() && g.texcoords.size() != nv) || g.indices.size() % vertices_per(g.primitive) != 0)
       throw Error("draw has inconsistent vertex attributes");
     for (std::uint32_t i : g.indices)
       if (i >= nv) throw Error("draw index out of range");
@@ -803,7 +927,8 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   // 2. Clipping, setup and binning, in chunks of triangles.
   std::size_t chunk_count = 0;
   for (const Draw& d : frame.draws)
-    chunk_count += (d.geometry.indices.size() / 3 + kTrianglesPerChunk - 1) / kTrianglesPerChunk;
+    chunk_count += (d.geometry.indices.size() / vertices_per(d.geometry.primitive) + kTrianglesPerChunk - 1) /
+                   kTrianglesPerChunk;
   if (chunk_count > kMaxChunks)
     throw LimitError("frame has more than " + std::to_string(std::size_t(kMaxChunks) * kTrianglesPerChunk) +
                      " triangles");
@@ -811,7 +936,8 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   {
     std::size_t c = 0;
     for (std::size_t d = 0; d < frame.draws.size(); ++d) {
-      const int nt = static_cast<int>(frame.draws[d].geometry.indices.size() / 3);
+      const DrawGeometry& g = frame.draws[d].geometry;
+      const int nt = static_cast<int>(g.indices.size() / vertices_per(g.primitive));
       for (int b = 0; b < nt; b += kTrianglesPerChunk) {
         Chunk& ch = chunks[c++];
         ch.draw = static_cast<std::uint32_t>(d);
@@ -851,24 +977,47 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
     const VertexOut* verts = vertices[chunk.draw].data();
     std::vector<FlatColors>& flat = flat_scratch[worker];
     const bool is_flat = local.state->shading == ShadingMode::kFlat;
-    if (is_flat) flat_colors(*local.state, draw, verts, chunk.first, chunk.count, flat, *shade_scratch[worker]);
+    if (is_flat)
+      flat_colors(*local.state, frame.output, draw, verts, chunk.first, chunk.count, flat, *shade_scratch[worker]);
     const auto& idx = draw.geometry.indices;
-    for (int t = 0; t < chunk.count; ++t) {
-      const std::uint32_t* tri = &idx[3 * (chunk.first + t)];
-      const VertexOut* a = &verts[tri[0]];
-      const VertexOut* b = &verts[tri[1]];
-      const VertexOut* c = &verts[tri[2]];
-      bool finite = true;
-      for (const VertexOut* v : {a, b, c})
-        for (float f : v->clip) finite = finite && std::isfinite(f);
-      if (!finite) continue;
+    const Primitive prim = draw.geometry.primitive;
+    local.polygon = prim == Primitive::kTriangles;
+    if (local.state->scissor_test) {
+      const WindowRect& r = local.state->scissor;
+      local.scissor_x0 = std::max(local.scissor_x0, r.x);
+      local.scissor_x1 = std::min(local.scissor_x1, r.x + r.width);
+      local.scissor_y0 = std::max(local.scissor_y0, target.height - (r.y + r.height));
+      local.scissor_y1 = std::min(local.scissor_y1, target.height - r.y);
+    }
+    auto emit = [&](const VertexOut* a, const VertexOut* b, const VertexOut* c, const FlatColors* fc) {
       unsigned ca = outcode(planes, a->clip), cb = outcode(planes, b->clip), cc = outcode(planes, c->clip);
-      if (ca & cb & cc) continue;  // all outside one plane
-      const FlatColors* fc = is_flat ? &flat[t] : nullptr;
+      if (ca & cb & cc) return;  // all outside one plane
       if ((ca | cb | cc) == 0)
         setup_triangle(local, a, b, c, fc, chunk);
       else
         clip_and_setup(local, planes, ca | cb | cc, a, b, c, fc, chunk);
+    };
+    const int n_verts = vertices_per(prim);
+    for (int t = 0; t < chunk.count; ++t) {
+      const std::uint32_t* prim_idx = &idx[n_verts * (chunk.first + t)];
+      const VertexOut* v[3] = {};
+      bool finite = true;
+      for (int k = 0; k < n_verts; ++k) {
+        v[k] = &verts[prim_idx[k]];
+        for (float f : v[k]->clip) finite = finite && std::isfinite(f);
+      }
+      if (!finite) continue;
+      const FlatColors* fc = is_flat ? &flat[t] : nullptr;
+      if (prim == Primitive::kTriangles)
+        emit(v[0], v[1], v[2], fc);
+      else if (prim == Primitive::kLines)
+        expand_line(local, *v[0], *v[1], chunk, [&](const VertexOut* a, const VertexOut* b, const VertexOut* c) {
+          emit(a, b, c, fc);
+        });
+      else
+        expand_point(local, *v[0], chunk, [&](const VertexOut* a, const VertexOut* b, const VertexOut* c) {
+          emit(a, b, c, fc);
+        });
     }
     bin_chunk(local, chunk);
   });
