@@ -1,6 +1,9 @@
 // Render options shared by every front end, and the shading state of a draw.
 #pragma once
 
+#include <functional>
+#include <optional>
+
 #include "softlight/image.hpp"
 #include "softlight/math.hpp"
 
@@ -34,6 +37,17 @@ enum class CullMode { kNone, kBack, kFront };
 
 enum class DepthTest { kNever, kLess, kEqual, kLessEqual, kGreater, kNotEqual, kGreaterEqual, kAlways };
 
+// What render() writes: the shaded colour, or one lighting term or buffer, for
+// debugging lighting. Term images are clamped to [0, 1]; alpha is 1.
+enum class RenderOutput {
+  kColor,
+  kAmbient,   // emission + scene ambient + per-light ambient
+  kDiffuse,   // the diffuse term
+  kSpecular,  // the specular term
+  kNormal,    // the shading normal in eye space, mapped from [-1, 1] to [0, 1]
+  kDepth,     // window depth as grey: 0 (black) at the near plane, 1 at the far plane
+};
+
 struct RenderOptions {
   int width = 640;   // image width in pixels, 1..kMaxImageSide
   int height = 480;  // image height in pixels, 1..kMaxImageSide
@@ -55,7 +69,29 @@ struct RenderOptions {
   int threads = 0;
   Vec4 background{0, 0, 0, 1};  // linear RGBA
   Gamma gamma = Gamma::kLinear;
-  PixelFormat format = PixelFormat::kRgba8;
+  PixelFormat format = PixelFormat::kRgba8;  // kRgba32f keeps full precision (values in [0, 1])
+  RenderOutput output = RenderOutput::kColor;
+  // Clip the diffuse term at zero, max(N.L, 0), as the equation requires. false shows
+  // the "negative light" error: a light behind the surface subtracts (for teaching).
+  bool clip_negative = true;
+  // Called from worker threads with the fraction of the image done (0..1], at most once
+  // per tile; the callee synchronizes. May be empty.
+  std::function<void(double)> progress;
+};
+
+// Settings given on the command line (or by any caller) that replace those of a scene
+// file or a demo; unset fields leave the scene's value.
+struct RenderOverrides {
+  std::optional<int> width, height;
+  std::optional<ShadingMode> shading;
+  std::optional<Reflection> reflection;
+  std::optional<Viewer> viewer;
+  std::optional<int> threads;
+  std::optional<Vec4> background;
+  std::optional<Gamma> gamma;
+  std::optional<bool> two_sided;
+
+  void apply_to(RenderOptions& options) const;
 };
 
 }  // namespace softlight

@@ -30,6 +30,7 @@ struct LightingModel {
   Vec3 scene_ambient{0.2f, 0.2f, 0.2f};
   Reflection reflection = Reflection::kBlinnPhong;
   Viewer viewer = Viewer::kLocal;
+  bool clip_negative = true;  // false: diffuse uses N.L unclipped (the teaching error)
 };
 
 // Moves a scene light (world space) into eye space.

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "lighting/fast_pow.hpp"
 #include "lighting/lighting.hpp"
@@ -29,7 +30,7 @@ struct MaterialLanes {
 };
 
 template <bool kLocalViewer, bool kBlinn, bool kPositional, bool kSpot>
-void accumulate_light(const EyeLight& light, float shininess, int n, const float* __restrict px,
+void accumulate_light(const EyeLight& light, float shininess, float diffuse_floor, int n, const float* __restrict px,
                       const float* __restrict py, const float* __restrict pz,
                       const float* __restrict nx, const float* __restrict ny,
                       const float* __restrict nz, const MaterialLanes& m,
@@ -85,7 +86,7 @@ void accumulate_light(const EyeLight& light, float shininess, int n, const float
       scale = 1.0f;
     }
     float n_dot_l = nx[i] * tlx + ny[i] * tly + nz[i] * tlz;
-    float diff = std::max(n_dot_l, 0.0f) * scale;
+    float diff = std::max(n_dot_l, diffuse_floor) * scale;
 
     float vx, vy, vz;
     if constexpr (kLocalViewer) {
@@ -140,19 +141,19 @@ void accumulate_light(const EyeLight& light, float shininess, int n, const float
 }
 
 template <bool kLocalViewer, bool kBlinn>
-void accumulate(const EyeLight& light, float shininess, int n, const float* px, const float* py,
+void accumulate(const EyeLight& light, float shininess, float diffuse_floor, int n, const float* px, const float* py,
                 const float* pz, const float* nx, const float* ny, const float* nz,
                 const MaterialLanes& m, float* acc_a, float* acc_d, float* acc_s) {
   bool positional = light.position.w != 0.0f;
   bool spot = positional && light.spot_cutoff_degrees != 180.0f;
   if (!positional)
-    accumulate_light<kLocalViewer, kBlinn, false, false>(light, shininess, n, px, py, pz, nx, ny,
+    accumulate_light<kLocalViewer, kBlinn, false, false>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny,
                                                           nz, m, acc_a, acc_d, acc_s);
   else if (!spot)
-    accumulate_light<kLocalViewer, kBlinn, true, false>(light, shininess, n, px, py, pz, nx, ny,
+    accumulate_light<kLocalViewer, kBlinn, true, false>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny,
                                                          nz, m, acc_a, acc_d, acc_s);
   else
-    accumulate_light<kLocalViewer, kBlinn, true, true>(light, shininess, n, px, py, pz, nx, ny, nz,
+    accumulate_light<kLocalViewer, kBlinn, true, true>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny, nz,
                                                         m, acc_a, acc_d, acc_s);
 }
 
@@ -177,6 +178,8 @@ void shade(const LightingModel& model, const Material& material, ColorMaterial c
   const float shininess = material.shininess;
   const bool local = model.viewer == Viewer::kLocal;
   const bool blinn = model.reflection == Reflection::kBlinnPhong;
+  // max(N.L, floor): 0 clips negative light; -inf leaves N.L as it is.
+  const float diffuse_floor = model.clip_negative ? 0.0f : -std::numeric_limits<float>::infinity();
 
   alignas(64) float acc_a[3 * kBlock], acc_d[3 * kBlock], acc_s[3 * kBlock];
   for (int base = 0; base < pts.count; base += kBlock) {
@@ -210,13 +213,13 @@ void shade(const LightingModel& model, const Material& material, ColorMaterial c
     const float* nz = pts.nz + base;
     for (const EyeLight& light : model.lights) {
       if (local && blinn)
-        accumulate<true, true>(light, shininess, n, px, py, pz, nx, ny, nz, m, acc_a, acc_d, acc_s);
+        accumulate<true, true>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny, nz, m, acc_a, acc_d, acc_s);
       else if (local)
-        accumulate<true, false>(light, shininess, n, px, py, pz, nx, ny, nz, m, acc_a, acc_d, acc_s);
+        accumulate<true, false>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny, nz, m, acc_a, acc_d, acc_s);
       else if (blinn)
-        accumulate<false, true>(light, shininess, n, px, py, pz, nx, ny, nz, m, acc_a, acc_d, acc_s);
+        accumulate<false, true>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny, nz, m, acc_a, acc_d, acc_s);
       else
-        accumulate<false, false>(light, shininess, n, px, py, pz, nx, ny, nz, m, acc_a, acc_d, acc_s);
+        accumulate<false, false>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny, nz, m, acc_a, acc_d, acc_s);
     }
 
     for (int c = 0; c < 3; ++c) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -84,19 +85,11 @@ struct Viewport {
   float depth_near = 0.0f, depth_far = 1.0f;  // glDepthRange
 };
 
-// What the frame writes to the colour target: the shaded colour, or one term or buffer
-// for debugging lighting (as grey or colour images, alpha 1).
-enum class FrameOutput {
-  kColor,
-  kAmbient,   // emission + ambient terms (clamped)
-  kDiffuse,   // the diffuse term (clamped)
-  kSpecular,  // the specular term (clamped)
-  kNormal,    // the shading normal in eye space, mapped from [-1, 1] to [0, 1]
-  kDepth,     // window depth as grey (near = black)
-};
-
 struct Frame {
-  FrameOutput output = FrameOutput::kColor;
+  RenderOutput output = RenderOutput::kColor;
+  // Called after each finished tile with (tiles done, tiles in all), from worker
+  // threads (the callee synchronizes). May be empty.
+  std::function<void(int, int)> progress;
   Mat4 clip_from_eye;
   Viewport viewport;
   std::vector<DrawState> states;

@@ -1,6 +1,7 @@
 #include "raster/pipeline.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <deque>
@@ -74,8 +75,8 @@ struct ShadeScratch {
   // The shaded colour of point i: primary and secondary combined as GL does. Without
   // separate specular all terms are summed, then clamped; with it the primary colour is
   // clamped first (texturing goes there) and the specular added after.
-  // Debug outputs (FrameOutput) take one term instead, alpha 1.
-  void combined(int i, bool separate_specular, FrameOutput output, float* rgba) const {
+  // Debug outputs (RenderOutput) take one term instead, alpha 1.
+  void combined(int i, bool separate_specular, RenderOutput output, float* rgba) const {
     if (const float* const* term = single_term(output)) {
       for (int c = 0; c < 3; ++c) rgba[c] = clamp01(term[c][i]);
       rgba[3] = 1.0f;
@@ -89,7 +90,7 @@ struct ShadeScratch {
     rgba[3] = clamp01(alpha[i]);
   }
   // Per-vertex colours, clamped as GL clamps lit vertex colours before interpolation.
-  void vertex_colors(int i, bool separate_specular, FrameOutput output, float* primary,
+  void vertex_colors(int i, bool separate_specular, RenderOutput output, float* primary,
                      float* secondary) const {
     if (const float* const* term = single_term(output)) {
       for (int c = 0; c < 3; ++c) {
@@ -112,11 +113,11 @@ struct ShadeScratch {
     primary[3] = clamp01(alpha[i]);
   }
   // The term a debug output shows, or null for the shaded colour.
-  const float* const* single_term(FrameOutput output) const {
+  const float* const* single_term(RenderOutput output) const {
     switch (output) {
-      case FrameOutput::kAmbient: return term_ptrs(amb);
-      case FrameOutput::kDiffuse: return term_ptrs(dif);
-      case FrameOutput::kSpecular: return term_ptrs(spe);
+      case RenderOutput::kAmbient: return term_ptrs(amb);
+      case RenderOutput::kDiffuse: return term_ptrs(dif);
+      case RenderOutput::kSpecular: return term_ptrs(spe);
       default: return nullptr;
     }
   }
@@ -142,7 +143,7 @@ bool needs_vertex_lighting(const DrawState& s, Primitive p) {
 }
 
 // Lights vertices [begin, end) of `out` (positions and normals already filled).
-void light_vertices(const DrawState& s, FrameOutput output, VertexOut* out, int count, ShadeScratch& k) {
+void light_vertices(const DrawState& s, RenderOutput output, VertexOut* out, int count, ShadeScratch& k) {
   for (int side = 0; side < (s.two_sided ? 2 : 1); ++side) {
     const Material& material = side == 0 ? s.front : s.back;
     const float sign = side == 0 ? 1.0f : -1.0f;
@@ -393,7 +394,7 @@ void clip_and_setup(const SetupContext& ctx, const ClipPlanes& planes, unsigned 
 
 // Lights the flat faces of a chunk: once per triangle, at the centroid with the
 // geometric face normal, or by taking the provoking vertex's lit colours.
-void flat_colors(const DrawState& s, FrameOutput output, const Draw& draw, const VertexOut* verts,
+void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, const VertexOut* verts,
                  int first, int count, std::vector<FlatColors>& out, ShadeScratch& k) {
   out.resize(count);
   const auto& idx = draw.geometry.indices;
@@ -804,12 +805,12 @@ void Pipeline::Impl::run_tile(const Frame& frame, const SetupContext& ctx, const
       const std::uint32_t state_index = frame.draws[chunk.draw].state;
       const DrawState& s = frame.states[state_index];
       float* out = ts.color[i];
-      if (frame.output == FrameOutput::kDepth) {
+      if (frame.output == RenderOutput::kDepth) {
         out[0] = out[1] = out[2] = ts.depth[i];
         out[3] = 1.0f;
         continue;
       }
-      if (s.shading == ShadingMode::kFlat && frame.output != FrameOutput::kNormal) {
+      if (s.shading == ShadingMode::kFlat && frame.output != RenderOutput::kNormal) {
         for (int c = 0; c < 3; ++c) out[c] = clamp01(r.flat[c] + r.flat_spec[c]);
         out[3] = clamp01(r.flat[3]);
         continue;
@@ -830,7 +831,7 @@ void Pipeline::Impl::run_tile(const Frame& frame, const SetupContext& ctx, const
       auto interp = [&](const float* f0, const float* f1, const float* f2, int n, float* dst) {
         for (int c = 0; c < n; ++c) dst[c] = b0 * f0[c] + b1 * f1[c] + b2 * f2[c];
       };
-      if (frame.output == FrameOutput::kNormal) {
+      if (frame.output == RenderOutput::kNormal) {
         float n[3];
         interp(v0.normal, v1.normal, v2.normal, 3, n);
         Vec3 unit = normalize({n[0], n[1], n[2]});
@@ -843,7 +844,7 @@ void Pipeline::Impl::run_tile(const Frame& frame, const SetupContext& ctx, const
       }
       if (!s.lit) {
         interp(v0.color, v1.color, v2.color, 4, out);
-        for (int c = 0; c < 4; ++c) out[c] = frame.output == FrameOutput::kColor ? clamp01(out[c]) : 0.0f;
+        for (int c = 0; c < 4; ++c) out[c] = frame.output == RenderOutput::kColor ? clamp01(out[c]) : 0.0f;
         continue;
       }
       if (s.shading == ShadingMode::kGouraud) {
@@ -1024,8 +1025,12 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
 
   // 3. Tiles: visibility, shading, store.
   const int tiles_y = (target.height + kTileSize - 1) / kTileSize;
-  pool.parallel_for(ctx.tiles_x * tiles_y, [&](int tile, int worker) {
+  std::atomic<int> tiles_done{0};
+  const int tile_count = ctx.tiles_x * tiles_y;
+  pool.parallel_for(tile_count, [&](int tile, int worker) {
     run_tile(frame, ctx, target, depth, tile, *tile_scratch[worker]);
+    const int done = tiles_done.fetch_add(1, std::memory_order_relaxed) + 1;
+    if (frame.progress) frame.progress(done, tile_count);
   });
 }
 

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -41,6 +42,33 @@ std::vector<Vec4> homogeneous(const std::vector<Vec3>& p) {
   return out;
 }
 
+// Replaces the image with linear eye-space depth as grey, normalized over the covered
+// pixels: black at the nearest surface, white at the farthest and for the background.
+// (Window depth itself is hyperbolic under perspective and would show nearly white.)
+void depth_to_grey(const std::vector<float>& depth, const Mat4& clip_from_eye, Image& image) {
+  Mat4 eye_from_clip;
+  if (!invert(clip_from_eye, eye_from_clip)) return;
+  // Eye z of window depth d on the view axis: unproject (0, 0, 2d - 1, 1).
+  auto eye_distance = [&](float d) {
+    Vec4 e = eye_from_clip * Vec4{0, 0, 2 * d - 1, 1};
+    return e.w != 0 ? -e.z / e.w : 0.0f;
+  };
+  float lo = INFINITY, hi = -INFINITY;
+  for (float d : depth)
+    if (d < 1.0f) {
+      float z = eye_distance(d);
+      lo = std::min(lo, z);
+      hi = std::max(hi, z);
+    }
+  const float span = hi > lo ? hi - lo : 1.0f;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      float d = depth[static_cast<std::size_t>(y) * image.width() + x];
+      float g = d < 1.0f ? (eye_distance(d) - lo) / span : 1.0f;
+      image.set_pixel(x, y, {g, g, g, 1});
+    }
+}
+
 }  // namespace
 
 Image render(const Scene& scene, const RenderOptions& options) {
@@ -56,11 +84,15 @@ Image render(const Scene& scene, const RenderOptions& options) {
   frame.clip_from_eye =
       scene.camera.clip_from_eye(static_cast<float>(options.width) / static_cast<float>(options.height));
   frame.clear_color_value = options.background;
+  frame.output = options.output;
+  if (options.progress)
+    frame.progress = [&options](int done, int total) { options.progress(static_cast<double>(done) / total); };
 
   LightingModel model;
   model.scene_ambient = scene.ambient;
   model.reflection = options.reflection;
   model.viewer = options.viewer;
+  model.clip_negative = options.clip_negative;
   for (const Light& l : scene.lights) model.lights.push_back(to_eye_light(l, eye_from_world));
 
   std::vector<std::vector<Vec4>> positions;
@@ -114,7 +146,24 @@ Image render(const Scene& scene, const RenderOptions& options) {
   target.clamp = false;
   Pipeline pipeline(options.threads);
   pipeline.render(frame, target, depth.data());
+  if (options.output == RenderOutput::kDepth) depth_to_grey(depth, frame.clip_from_eye, image);
   return image;
+}
+
+}  // namespace softlight
+
+namespace softlight {
+
+void RenderOverrides::apply_to(RenderOptions& o) const {
+  if (width) o.width = *width;
+  if (height) o.height = *height;
+  if (shading) o.shading = *shading;
+  if (reflection) o.reflection = *reflection;
+  if (viewer) o.viewer = *viewer;
+  if (threads) o.threads = *threads;
+  if (background) o.background = *background;
+  if (gamma) o.gamma = *gamma;
+  if (two_sided) o.two_sided = *two_sided;
 }
 
 }  // namespace softlight

@@ -139,7 +139,7 @@ TEST(Primitives, DepthOutputIsWindowDepth) {
   quad.state.depth_test = true;
   Target t(kW, kH);
   Frame frame;
-  frame.output = FrameOutput::kDepth;
+  frame.output = RenderOutput::kDepth;
   Draw draw;
   draw.geometry.positions = quad.positions;
   draw.geometry.colors = quad.colors;
