@@ -8,11 +8,12 @@ namespace {
 
 void demo_at(benchmark::State& state, int width, int height) {
   softlight::DemoScene demo = softlight::make_demo("default");
-  demo.options.width = width;
-  demo.options.height = height;
-  demo.options.threads = static_cast<int>(state.range(0));
+  softlight::RenderOptions options = demo.panels.front().options;
+  options.width = width;
+  options.height = height;
+  options.threads = static_cast<int>(state.range(0));
   for (auto _ : state) {
-    softlight::Image image = softlight::render(demo.scene, demo.options);
+    softlight::Image image = softlight::render(demo.panels.front().scene, options);
     benchmark::DoNotOptimize(image.data());
   }
   state.counters["Mpixel/s"] = benchmark::Counter(static_cast<double>(width) * height / 1e6,

@@ -8,8 +8,7 @@ packages=(
   g++ cmake ninja-build pkg-config
   libpng-dev        # PNG output and texture input
   libcli11-dev      # the softlight command's arguments
-  nlohmann-json3-dev          # scene files
-  libassimp-dev libtinyobjloader-dev  # mesh import
+  nlohmann-json3-dev          # scene files, glTF
   libgtest-dev libgmock-dev libbenchmark-dev  # tests, benchmarks
   libosmesa6-dev libglu1-mesa-dev python3-opengl  # tests only: Mesa is the reference
 )

@@ -21,5 +21,10 @@ add_subdirectory(scene)
 add_subdirectory(io)
 add_subdirectory(golden)
 add_subdirectory(cli)
-add_subdirectory(gl)
-add_subdirectory(mesa)
+# The GL front end's tests: conformance, and the comparison with Mesa (which needs
+# libosmesa6-dev). On by default; CI runs them.
+option(SOFTLIGHT_GL_TESTS "Build the GL conformance and Mesa comparison tests" ON)
+if(SOFTLIGHT_GL_TESTS)
+  add_subdirectory(gl)
+  add_subdirectory(mesa)
+endif()

@@ -1,50 +1,273 @@
 // The softlight command: argument parsing and printing only; rendering lives in the
 // library.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <mutex>
+#include <sstream>
 
 #include "softlight/demo.hpp"
 #include "softlight/error.hpp"
+#include "softlight/mesh_io.hpp"
+#include "softlight/model_view.hpp"
 #include "softlight/png.hpp"
 #include "softlight/scene.hpp"
+#include "softlight/scene_file.hpp"
+#include "softlight/scene_vary.hpp"
+#include "softlight/sheet.hpp"
 
 namespace {
 
-int run_demo(const std::string& name, const std::string& output, int width, int height, int threads,
-             bool list) {
-  using namespace softlight;
+using namespace softlight;
+namespace fs = std::filesystem;
+
+// Raised for command-line mistakes the parser cannot see (exit status 2).
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Flags shared by render, demo and compare; they override the scene's settings.
+struct CommonFlags {
+  std::string output;
+  int width = 0, height = 0, threads = -1;
+  std::string shading, reflection, viewer, background, gamma;
+  bool quiet = false;
+
+  void add_to(CLI::App* app, bool output_required) {
+    auto* o = app->add_option("-o,--output", output, "output PNG file, or - for standard output");
+    if (output_required) o->required();
+    app->add_option("--width", width, "image width in pixels (1..16384)")->check(CLI::Range(1, kMaxImageSide));
+    app->add_option("--height", height, "image height in pixels (1..16384)")->check(CLI::Range(1, kMaxImageSide));
+    app->add_option("--shading", shading, "flat, gouraud or phong")
+        ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+    app->add_option("--reflection", reflection, "phong (R.V) or blinn-phong (N.H)")
+        ->check(CLI::IsMember({"phong", "blinn-phong"}));
+    app->add_option("--viewer", viewer, "local or infinite")->check(CLI::IsMember({"local", "infinite"}));
+    app->add_option("--threads", threads, "worker threads, 0 for one per core (the image does not change)")
+        ->check(CLI::Range(0, 1024));
+    app->add_option("--background", background, "background colour R,G,B or R,G,B,A in 0..1");
+    app->add_option("--gamma", gamma, "output encoding: linear or srgb")->check(CLI::IsMember({"linear", "srgb"}));
+    app->add_flag("--quiet", quiet, "no progress line");
+  }
+
+  RenderOverrides overrides() const {
+    RenderOverrides r;
+    if (width > 0) r.width = width;
+    if (height > 0) r.height = height;
+    if (threads >= 0) r.threads = threads;
+    if (!shading.empty())
+      r.shading = shading == "flat" ? ShadingMode::kFlat
+                                    : (shading == "gouraud" ? ShadingMode::kGouraud : ShadingMode::kPhong);
+    if (!reflection.empty()) r.reflection = reflection == "phong" ? Reflection::kPhong : Reflection::kBlinnPhong;
+    if (!viewer.empty()) r.viewer = viewer == "local" ? Viewer::kLocal : Viewer::kInfinite;
+    if (!gamma.empty()) r.gamma = gamma == "srgb" ? Gamma::kSrgb : Gamma::kLinear;
+    if (!background.empty()) r.background = parse_colour(background);
+    return r;
+  }
+
+  static Vec4 parse_colour(const std::string& text) {
+    std::vector<float> v;
+    std::stringstream in(text);
+    std::string part;
+    while (std::getline(in, part, ',')) {
+      try {
+        std::size_t used = 0;
+        float f = std::stof(part, &used);
+        if (used != part.size() || !(f >= 0.0f && f <= 1.0f)) throw std::invalid_argument(part);
+        v.push_back(f);
+      } catch (const std::exception&) {
+        throw UsageError("--background: '" + part + "' is not a number in 0..1");
+      }
+    }
+    if (v.size() != 3 && v.size() != 4) throw UsageError("--background needs R,G,B or R,G,B,A");
+    return {v[0], v[1], v[2], v.size() == 4 ? v[3] : 1.0f};
+  }
+};
+
+// A progress line on standard error for renders that take longer than a second, only
+// when standard error is a terminal.
+class Progress {
+ public:
+  explicit Progress(bool quiet) : enabled_(!quiet && isatty(STDERR_FILENO)) {}
+  ~Progress() {
+    if (printed_) std::fprintf(stderr, "\r%*s\r", 40, "");
+  }
+  void attach(RenderOptions& options, const std::string& what) {
+    if (!enabled_) return;
+    what_ = what;
+    start_ = std::chrono::steady_clock::now();
+    options.progress = [this](double fraction) { report(fraction); };
+  }
+
+ private:
+  void report(double fraction) {
+    auto elapsed = std::chrono::steady_clock::now() - start_;
+    if (elapsed < std::chrono::seconds(1)) return;
+    std::lock_guard lock(mutex_);
+    int percent = static_cast<int>(fraction * 100.0);
+    if (percent == last_) return;
+    last_ = percent;
+    printed_ = true;
+    std::fprintf(stderr, "\r%s: %3d%%", what_.c_str(), percent);
+    std::fflush(stderr);
+  }
+  bool enabled_;
+  bool printed_ = false;
+  int last_ = -1;
+  std::string what_;
+  std::mutex mutex_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+void write_output(const Image& image, const std::string& path, Gamma gamma) {
+  if (path == "-") {
+    std::vector<std::uint8_t> png = encode_png(image, gamma);
+    if (std::fwrite(png.data(), 1, png.size(), stdout) != png.size() || std::fflush(stdout) != 0)
+      throw LimitError("cannot write to standard output");
+    return;
+  }
+  write_png(image, path, gamma);
+}
+
+// OUT.png -> OUT.<term>.png
+std::string aov_path(const std::string& output, const std::string& term) {
+  fs::path p(output);
+  std::string stem = p.stem().string(), ext = p.extension().string();
+  if (ext.empty()) ext = ".png";
+  return (p.parent_path() / (stem + "." + term + ext)).string();
+}
+
+bool is_scene_file(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".json";
+}
+
+struct Loaded {
+  Scene scene;
+  RenderOptions options;
+};
+
+Loaded load_input(const std::string& input, const RenderOverrides& overrides) {
+  Loaded l;
+  if (is_scene_file(input)) {
+    SceneFile f = load_scene_file(input);
+    l.scene = std::move(f.scene);
+    l.options = f.options;
+  } else {
+    Model model = load_model(input);
+    l.options.width = 960;
+    l.options.height = 540;
+    overrides.apply_to(l.options);
+    l.scene = scene_for_model(model, static_cast<float>(l.options.width) / static_cast<float>(l.options.height));
+  }
+  overrides.apply_to(l.options);
+  return l;
+}
+
+RenderOutput parse_aov(const std::string& name) {
+  if (name == "ambient") return RenderOutput::kAmbient;
+  if (name == "diffuse") return RenderOutput::kDiffuse;
+  if (name == "specular") return RenderOutput::kSpecular;
+  if (name == "normal") return RenderOutput::kNormal;
+  if (name == "depth") return RenderOutput::kDepth;
+  throw UsageError("--aov: unknown output '" + name + "' (ambient, diffuse, specular, normal, depth)");
+}
+
+int run_render(const std::string& input, const CommonFlags& flags, const std::vector<std::string>& aovs) {
+  if (flags.output == "-" && !aovs.empty()) throw UsageError("--aov needs a file for -o, not standard output");
+  std::vector<RenderOutput> outputs;
+  for (const std::string& a : aovs) outputs.push_back(parse_aov(a));
+  Loaded l = load_input(input, flags.overrides());
+  Progress progress(flags.quiet);
+  RenderOptions options = l.options;
+  progress.attach(options, "rendering " + fs::path(input).filename().string());
+  write_output(render(l.scene, options), flags.output, options.gamma);
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    RenderOptions o = l.options;
+    o.output = outputs[i];
+    o.gamma = Gamma::kLinear;  // buffers are data, not pictures
+    write_png(render(l.scene, o), aov_path(flags.output, aovs[i]));
+  }
+  return 0;
+}
+
+int run_demo(const std::string& name, const CommonFlags& flags, bool list) {
   if (list) {
     for (const std::string& n : demo_names()) std::cout << n << ' ' << make_demo(n).description << '\n';
     return 0;
   }
+  if (flags.output.empty()) throw UsageError("demo: -o FILE.png is required");
   DemoScene demo = make_demo(name);
-  if (width > 0) demo.options.width = width;
-  if (height > 0) demo.options.height = height;
-  if (threads >= 0) demo.options.threads = threads;
-  Image image = render(demo.scene, demo.options);
-  write_png(image, output, demo.options.gamma);
+  RenderOverrides overrides = flags.overrides();
+  Gamma gamma = overrides.gamma.value_or(demo.panels.front().options.gamma);
+  write_output(render_demo(demo, overrides), flags.output, gamma);
+  return 0;
+}
+
+int run_compare(const std::string& input, const CommonFlags& flags, const std::string& vary) {
+  if (!is_scene_file(input)) throw UsageError("compare takes a scene file (.json)");
+  Variation variation = parse_variation(vary);
+  // Validate the file as written first, so its own mistakes get their true positions.
+  load_scene_file(input);
+  std::ifstream in(input, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string base = fs::path(input).parent_path().string();
+  std::vector<Image> panels;
+  std::vector<std::string> labels;
+  for (const std::string& value : variation.values) {
+    std::string varied = vary_scene_text(text, input, variation.key, value);
+    SceneFile f = parse_scene(varied, input + " (" + variation.key + "=" + value + ")", base);
+    flags.overrides().apply_to(f.options);
+    panels.push_back(render(f.scene, f.options));
+    labels.push_back(variation.key + "=" + value);
+  }
+  SheetOptions sheet;
+  sheet.title = fs::path(input).filename().string();
+  write_output(compose_sheet(panels, labels, sheet), flags.output, Gamma::kLinear);
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"softlight: a CPU renderer for the Phong lighting model"};
+  CLI::App app{"softlight: renders scenes and meshes with the Phong lighting model, on the CPU"};
   app.set_version_flag("--version", "softlight 0.1.0");
   app.require_subcommand(1);
+  app.footer(
+      "Exit status: 0 success, 1 bad input or failed render, 2 bad usage.\n"
+      "The scene file format is described in docs/scene-format.md.");
 
-  std::string demo_name = "default", output;
-  int width = 0, height = 0, threads = -1;
+  CommonFlags render_flags, demo_flags, compare_flags;
+  std::string input, demo_name = "default", vary;
+  std::vector<std::string> aovs;
   bool list = false;
-  CLI::App* demo = app.add_subcommand("demo", "render a built-in scene to a PNG");
-  demo->add_option("name", demo_name, "scene name (default: default)");
-  demo->add_option("-o,--output", output, "output PNG file");
-  demo->add_option("--width", width, "image width in pixels")->check(CLI::Range(1, 16384));
-  demo->add_option("--height", height, "image height in pixels")->check(CLI::Range(1, 16384));
-  demo->add_option("--threads", threads, "worker threads (0: one per core)")->check(CLI::Range(0, 1024));
-  demo->add_flag("--list", list, "list the built-in scenes");
+
+  CLI::App* render_cmd = app.add_subcommand("render", "render a scene file (.json) or a mesh file to a PNG");
+  render_cmd->add_option("input", input, "scene file (.json) or mesh (.obj .ply .stl .gltf .glb .off)")->required();
+  render_flags.add_to(render_cmd, true);
+  render_cmd->add_option("--aov", aovs, "also write these beside the output: ambient, diffuse, specular, normal, depth")
+      ->delimiter(',');
+
+  CLI::App* demo_cmd = app.add_subcommand("demo", "render a built-in scene to a PNG (softlight demo --list)");
+  demo_cmd->add_option("name", demo_name, "scene name (default: default)");
+  demo_flags.add_to(demo_cmd, false);
+  demo_cmd->add_flag("--list", list, "list the built-in scenes, one a line: name and description");
+
+  CLI::App* compare_cmd =
+      app.add_subcommand("compare", "render variants of one parameter of a scene file into a labelled contact sheet");
+  compare_cmd->add_option("input", input, "scene file (.json)")->required();
+  compare_cmd->add_option("--vary", vary,
+                          "KEY=V1,V2,...: shading, reflection, viewer, or a path such as materials.red.shininess "
+                          "or lights.0.cutoff")
+      ->required();
+  compare_flags.add_to(compare_cmd, true);
 
   try {
     app.parse(argc, argv);
@@ -53,14 +276,13 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
-    if (demo->parsed()) {
-      if (!list && output.empty()) {
-        std::cerr << "softlight demo: error: -o FILE.png is required\n";
-        return 2;
-      }
-      return run_demo(demo_name, output, width, height, threads, list);
-    }
-  } catch (const softlight::InputError& e) {
+    if (render_cmd->parsed()) return run_render(input, render_flags, aovs);
+    if (demo_cmd->parsed()) return run_demo(demo_name, demo_flags, list);
+    if (compare_cmd->parsed()) return run_compare(input, compare_flags, vary);
+  } catch (const UsageError& e) {
+    std::cerr << "softlight: error: " << e.what() << '\n';
+    return 2;
+  } catch (const InputError& e) {
     std::cerr << e.describe() << '\n';
     return 1;
   } catch (const std::exception& e) {

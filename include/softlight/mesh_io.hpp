@@ -18,6 +18,7 @@ struct MeshPart {
   std::string diffuse_map;    // texture file paths (absolute) when the file gives them;
   std::string specular_map;   // kept for texturing, not yet used by the renderer
   std::string bump_map;
+  float bump_multiplier = 1.0f;  // MTL "-bm": scale of the bump map's heights
 };
 
 struct Model {
@@ -36,7 +37,7 @@ struct MeshLimits {
 // Loads the model in `path`, choosing the reader by the file's extension (case
 // insensitive): .obj, .ply, .stl, .gltf, .glb, .off. Polygons are triangulated; meshes
 // without normals get smooth normals; every index, count and number the reader returns
-// is checked (see docs/robustness.md) before it is used. Throws InputError naming the
+// is checked (see docs/mesh-formats.md) before it is used. Throws InputError naming the
 // file (and the line, where the format has lines) for unreadable, malformed, truncated,
 // empty (no triangles) or oversized input, and for unsupported extensions.
 Model load_model(const std::string& path, const MeshLimits& limits = {});

@@ -1,12 +1,19 @@
 // The scene file format (JSON), documented in docs/scene-format.md.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "softlight/render.hpp"
 #include "softlight/scene.hpp"
 
 namespace softlight {
+
+// Limits of the reader (docs/scene-format.md); input beyond one is an InputError.
+constexpr std::size_t kMaxSceneFileBytes = std::size_t{64} << 20;  // 64 MiB of text
+constexpr int kMaxSceneNesting = 64;              // arrays and objects inside each other
+constexpr std::size_t kMaxSceneObjects = 100000;  // entries of "objects"
+constexpr std::size_t kMaxSceneLights = 4096;     // entries of "lights"
 
 struct SceneFile {
   Scene scene;

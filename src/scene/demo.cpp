@@ -1,6 +1,7 @@
 #include "softlight/demo.hpp"
 
 #include "softlight/error.hpp"
+#include "softlight/sheet.hpp"
 
 namespace softlight {
 
@@ -30,23 +31,16 @@ void add_tiled_floor(Scene& scene, float size, int n, const Material& light, con
   scene.add(std::move(meshes[1]), dark);
 }
 
-DemoScene debugging_sphere() {
-  DemoScene d;
-  d.name = "default";
-  d.description = "the debugging sphere on a tiled floor, lit by a spot light and a point light";
-  Scene& s = d.scene;
-  s.camera.position = {0.0f, 3.2f, 7.5f};
-  s.camera.target = {0.0f, 0.8f, 0.0f};
-  s.camera.fov_y_degrees = 40.0f;
-  s.ambient = {0.08f, 0.08f, 0.08f};
+Material red_plastic() {
+  Material m;
+  m.ambient = {0.25f, 0.05f, 0.05f};
+  m.diffuse = {0.75f, 0.12f, 0.1f, 1.0f};
+  m.specular = {0.9f, 0.9f, 0.9f};
+  m.shininess = 60.0f;
+  return m;
+}
 
-  Material red;
-  red.ambient = {0.25f, 0.05f, 0.05f};
-  red.diffuse = {0.75f, 0.12f, 0.1f, 1.0f};
-  red.specular = {0.9f, 0.9f, 0.9f};
-  red.shininess = 60.0f;
-  s.add(make_uv_sphere(1.0f, 96, 48), red, translate({0.0f, 1.0f, 0.0f}));
-
+void add_floor_tiles(Scene& s, float size, int n) {
   Material white, dark;
   white.ambient = {0.3f, 0.3f, 0.3f};
   white.diffuse = {0.85f, 0.85f, 0.8f, 1.0f};
@@ -55,7 +49,27 @@ DemoScene debugging_sphere() {
   dark = white;
   dark.ambient = {0.08f, 0.08f, 0.1f};
   dark.diffuse = {0.2f, 0.22f, 0.28f, 1.0f};
-  add_tiled_floor(s, 12.0f, 8, white, dark);
+  add_tiled_floor(s, size, n, white, dark);
+}
+
+RenderOptions panel_options(int width, int height) {
+  RenderOptions o;
+  o.width = width;
+  o.height = height;
+  o.background = {0.02f, 0.02f, 0.03f, 1.0f};
+  return o;
+}
+
+// The lecture's debugging sphere: one sphere on a tiled floor under a spot light and a
+// point light, a highlight and a pool of light to check every term against.
+Scene debugging_sphere_scene() {
+  Scene s;
+  s.camera.position = {0.0f, 3.2f, 7.5f};
+  s.camera.target = {0.0f, 0.8f, 0.0f};
+  s.camera.fov_y_degrees = 40.0f;
+  s.ambient = {0.08f, 0.08f, 0.08f};
+  s.add(make_uv_sphere(1.0f, 96, 48), red_plastic(), translate({0.0f, 1.0f, 0.0f}));
+  add_floor_tiles(s, 12.0f, 8);
 
   SpotLight spot;
   spot.position = {1.5f, 5.0f, 2.5f};
@@ -63,7 +77,6 @@ DemoScene debugging_sphere() {
   spot.cutoff_degrees = 22.0f;
   spot.exponent = 6.0f;
   spot.color.diffuse = {1.0f, 0.95f, 0.85f};
-  spot.color.specular = {1.0f, 1.0f, 1.0f};
   s.lights.push_back(spot);
 
   PointLight point;
@@ -72,20 +85,225 @@ DemoScene debugging_sphere() {
   point.color.specular = {0.7f, 0.7f, 0.8f};
   point.attenuation = {1.0f, 0.02f, 0.01f};
   s.lights.push_back(point);
+  return s;
+}
 
-  d.options.width = 960;
-  d.options.height = 540;
-  d.options.background = {0.02f, 0.02f, 0.03f, 1.0f};
+DemoScene debugging_sphere() {
+  DemoScene d{"default", "the debugging sphere on a tiled floor, lit by a spot light and a point light", {}};
+  d.panels.push_back({"", debugging_sphere_scene(), panel_options(960, 540)});
   return d;
 }
 
+DemoScene phong_vs_blinn() {
+  // A shiny sphere and floor under a low light: the Phong lobe (R.V)^a is round and
+  // tight, the Blinn-Phong lobe (N.H)^a at the same exponent is wider, and on the floor
+  // at a grazing angle it stretches towards the viewer.
+  Scene s;
+  s.camera.position = {0, 1.6f, 6};
+  s.camera.target = {0, 0.6f, 0};
+  s.ambient = {0.05f, 0.05f, 0.05f};
+  Material m = red_plastic();
+  m.shininess = 40;
+  s.add(make_uv_sphere(1, 96, 48), m, translate({0, 1, 0}));
+  Material floor;
+  floor.ambient = {0.1f, 0.1f, 0.12f};
+  floor.diffuse = {0.25f, 0.27f, 0.32f, 1};
+  floor.specular = {0.8f, 0.8f, 0.8f};
+  floor.shininess = 40;
+  s.add(make_plane(14, 14, 32, 32), floor);
+  PointLight lamp;
+  lamp.position = {-1.5f, 2.2f, -4.5f};
+  lamp.color.diffuse = {0.9f, 0.9f, 0.9f};
+  s.lights.push_back(lamp);
+  DirectionalLight fill;
+  fill.direction = {-0.5f, -0.7f, -0.6f};
+  fill.color.diffuse = {0.35f, 0.35f, 0.35f};
+  s.lights.push_back(fill);
+  DemoScene d{"phong-vs-blinn", "Phong (R.V)^a and Blinn-Phong (N.H)^a highlights side by side", {}};
+  RenderOptions o = panel_options(480, 360);
+  o.reflection = Reflection::kPhong;
+  d.panels.push_back({"Phong (R.V)^40", s, o});
+  o.reflection = Reflection::kBlinnPhong;
+  d.panels.push_back({"Blinn-Phong (N.H)^40", s, o});
+  return d;
+}
+
+DemoScene shading_modes() {
+  // A spot light aimed into the middle of a floor of large tiles: flat shading lights
+  // whole faces, Gouraud misses the pool (no vertex is inside the cone), Phong shows it.
+  Scene s;
+  s.camera.position = {0, 6.5f, 6.5f};
+  s.camera.target = {0, 0, 0.3f};
+  s.ambient = {0.06f, 0.06f, 0.06f};
+  add_floor_tiles(s, 10.0f, 4);
+  SpotLight spot;
+  spot.position = {1.25f, 4, 1.25f};
+  spot.direction = {0, -1, 0};
+  spot.cutoff_degrees = 18;
+  spot.exponent = 4;
+  s.lights.push_back(spot);
+  DirectionalLight dim;
+  dim.direction = {0.3f, -1, -0.4f};
+  dim.color.diffuse = {0.2f, 0.2f, 0.22f};
+  dim.color.specular = {0, 0, 0};
+  s.lights.push_back(dim);
+  DemoScene d{"shading-modes", "flat, Gouraud and Phong shading of a spot light on a tiled floor", {}};
+  RenderOptions o = panel_options(400, 300);
+  o.shading = ShadingMode::kFlat;
+  d.panels.push_back({"flat", s, o});
+  o.shading = ShadingMode::kGouraud;
+  d.panels.push_back({"Gouraud", s, o});
+  o.shading = ShadingMode::kPhong;
+  d.panels.push_back({"Phong", s, o});
+  return d;
+}
+
+DemoScene ambient_vs_full() {
+  Scene s = debugging_sphere_scene();
+  s.ambient = {0.2f, 0.2f, 0.2f};
+  DemoScene d{"ambient", "ambient light only next to the full lighting equation", {}};
+  RenderOptions o = panel_options(480, 270);
+  o.output = RenderOutput::kAmbient;
+  d.panels.push_back({"ambient only", s, o});
+  o.output = RenderOutput::kColor;
+  d.panels.push_back({"ambient + diffuse + specular", s, o});
+  return d;
+}
+
+DemoScene clipping_error() {
+  // Two lights on opposite sides of a sphere. With max(N.L, 0) each lights its own half;
+  // without it, the light behind a point subtracts from the one in front ("negative
+  // light") and the whole sphere goes dark where they overlap.
+  Scene s;
+  s.camera.position = {0, 0.5f, 5};
+  s.ambient = {0.15f, 0.15f, 0.15f};
+  Material m;
+  m.ambient = {0.3f, 0.3f, 0.3f};
+  m.diffuse = {0.8f, 0.8f, 0.8f, 1};
+  s.add(make_uv_sphere(1.2f, 96, 48), m);
+  DirectionalLight warm, cool;
+  warm.direction = {1, -0.2f, -0.5f};
+  warm.color.diffuse = {1.0f, 0.55f, 0.3f};
+  cool.direction = {-1, 0.2f, 0.3f};
+  cool.color.diffuse = {0.3f, 0.5f, 1.0f};
+  s.lights = {warm, cool};
+  DemoScene d{"clipping", "two lights on opposite sides, with and without max(N.L, 0)", {}};
+  RenderOptions o = panel_options(400, 300);
+  d.panels.push_back({"max(N.L, 0)", s, o});
+  o.clip_negative = false;
+  d.panels.push_back({"N.L unclipped", s, o});
+  return d;
+}
+
+DemoScene light_types() {
+  Scene base;
+  base.camera.position = {0, 3.5f, 6.5f};
+  base.camera.target = {0, 0.5f, 0};
+  base.ambient = {0.05f, 0.05f, 0.05f};
+  base.add(make_uv_sphere(0.8f, 64, 32), red_plastic(), translate({-1.2f, 0.8f, 0}));
+  Material blue = red_plastic();
+  blue.diffuse = {0.15f, 0.3f, 0.8f, 1};
+  blue.ambient = {0.05f, 0.1f, 0.25f};
+  base.add(make_cube(1.2f), blue, translate({1.3f, 0.6f, 0.2f}) * rotate(25, {0, 1, 0}));
+  Material floor;
+  floor.diffuse = {0.7f, 0.7f, 0.7f, 1};
+  floor.ambient = {0.2f, 0.2f, 0.2f};
+  base.add(make_plane(12, 12, 48, 48), floor);
+
+  DemoScene d{"light-types", "the same scene under a directional, a point and a spot light", {}};
+  RenderOptions o = panel_options(400, 300);
+  Scene s = base;
+  DirectionalLight sun;
+  sun.direction = {-0.4f, -1, -0.5f};
+  s.lights = {sun};
+  d.panels.push_back({"directional", s, o});
+  s = base;
+  PointLight bulb;
+  bulb.position = {0, 2.2f, 1.2f};
+  bulb.attenuation = Attenuation::inverse_square(3);
+  s.lights = {bulb};
+  d.panels.push_back({"point (inverse square)", s, o});
+  s = base;
+  SpotLight spot;
+  spot.position = {0, 4, 1.5f};
+  spot.direction = Vec3{0, 0, 0} - spot.position;
+  spot.cutoff_degrees = 28;
+  spot.exponent = 8;
+  s.lights = {spot};
+  d.panels.push_back({"spot (28 deg, exponent 8)", s, o});
+  return d;
+}
+
+DemoScene smooth_vs_flat_normals() {
+  // The same coarse torus and sphere, Phong-shaded: with smooth (averaged) normals the
+  // facets disappear, with flat (per-face) normals every face shows.
+  Scene smooth;
+  smooth.camera.position = {0, 2.2f, 5};
+  smooth.camera.target = {0, 0.2f, 0};
+  smooth.ambient = {0.08f, 0.08f, 0.08f};
+  Material gold;
+  gold.ambient = {0.25f, 0.2f, 0.07f};
+  gold.diffuse = {0.75f, 0.6f, 0.23f, 1};
+  gold.specular = {0.63f, 0.56f, 0.37f};
+  gold.shininess = 51;
+  Mesh torus = make_torus(0.9f, 0.35f, 20, 10);
+  Mesh sphere = make_uv_sphere(0.5f, 12, 8);
+  const Mat4 torus_at = translate({-0.75f, 0.3f, 0}) * rotate(65, {1, 0, 0});
+  const Mat4 sphere_at = translate({1.05f, 0.2f, 0.3f}) * scale({1.3f, 1.3f, 1.3f});
+  smooth.add(torus, gold, torus_at);
+  smooth.add(sphere, red_plastic(), sphere_at);
+  DirectionalLight key;
+  key.direction = {-0.5f, -0.8f, -0.6f};
+  smooth.lights = {key};
+  Scene flat = smooth;
+  generate_flat_normals(torus);
+  generate_flat_normals(sphere);
+  flat.objects.clear();
+  flat.add(torus, gold, torus_at);
+  flat.add(sphere, red_plastic(), sphere_at);
+  DemoScene d{"normals", "smooth (averaged) normals next to flat (per-face) normals", {}};
+  RenderOptions o = panel_options(400, 300);
+  d.panels.push_back({"smooth normals", smooth, o});
+  d.panels.push_back({"flat normals", flat, o});
+  return d;
+}
+
+struct DemoEntry {
+  const char* name;
+  DemoScene (*make)();
+};
+
+constexpr DemoEntry kDemos[] = {
+    {"default", debugging_sphere},     {"phong-vs-blinn", phong_vs_blinn}, {"shading-modes", shading_modes},
+    {"ambient", ambient_vs_full},      {"clipping", clipping_error},       {"light-types", light_types},
+    {"normals", smooth_vs_flat_normals},
+};
+
 }  // namespace
 
-std::vector<std::string> demo_names() { return {"default"}; }
+std::vector<std::string> demo_names() {
+  std::vector<std::string> names;
+  for (const DemoEntry& e : kDemos) names.push_back(e.name);
+  return names;
+}
 
 DemoScene make_demo(const std::string& name) {
-  if (name == "default") return debugging_sphere();
-  throw InputError("unknown demo scene '" + name + "' (see softlight demo --list)");
+  for (const DemoEntry& e : kDemos)
+    if (name == e.name) return e.make();
+  throw InputError("unknown demo scene '" + name + "' (softlight demo --list shows them)");
+}
+
+Image render_demo(const DemoScene& demo, const RenderOverrides& overrides) {
+  std::vector<Image> panels;
+  std::vector<std::string> labels;
+  for (const DemoPanel& p : demo.panels) {
+    RenderOptions o = p.options;
+    overrides.apply_to(o);
+    panels.push_back(render(p.scene, o));
+    labels.push_back(p.label);
+  }
+  if (panels.size() == 1) return std::move(panels.front());
+  return compose_sheet(panels, labels);
 }
 
 }  // namespace softlight

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "softlight/png.hpp"
@@ -60,6 +61,157 @@ TEST(Cli, DemoListNamesEachSceneWithADescription) {
   Result r = run("demo --list");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.rfind("default ", 0), 0u) << r.output;
+  // One scene a line: a name without spaces, a space, a description.
+  int lines = 0;
+  std::istringstream in(r.output);
+  for (std::string line; std::getline(in, line);) {
+    ++lines;
+    std::size_t space = line.find(' ');
+    ASSERT_NE(space, std::string::npos) << line;
+    EXPECT_GT(line.size(), space + 10) << line;
+  }
+  EXPECT_GE(lines, 7);
+}
+
+std::string data(const std::string& name) { return std::string(SOFTLIGHT_SOURCE_DIR) + "/tests/data/cli/" + name; }
+
+TEST(Cli, EveryDemoRendersWithFlags) {
+  fs::path dir = scratch_dir("demos");
+  Result list = run("demo --list");
+  std::istringstream in(list.output);
+  for (std::string line; std::getline(in, line);) {
+    std::string name = line.substr(0, line.find(' '));
+    fs::path out = dir / (name + ".png");
+    Result r = run("demo " + name + " -o " + out.string() + " --width 64 --height 48 --threads 2 --quiet");
+    ASSERT_EQ(r.status, 0) << name << ": " << r.output;
+    softlight::Image img = softlight::read_png(out.string());
+    EXPECT_GE(img.width(), 64) << name;  // a sheet of 64-wide panels is wider
+  }
+}
+
+TEST(Cli, RenderSceneFileWithOverrides) {
+  fs::path dir = scratch_dir("render");
+  fs::path out = dir / "scene.png";
+  Result r = run("render " + data("spheres.json") + " -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  softlight::Image img = softlight::read_png(out.string());
+  EXPECT_EQ(img.width(), 160);  // from the file
+  EXPECT_EQ(img.height(), 90);
+  fs::path big = dir / "big.png";
+  r = run("render " + data("spheres.json") + " -o " + big.string() +
+          " --width 200 --height 100 --shading gouraud --reflection phong --viewer infinite --threads 1"
+          " --background 1,0,0 --gamma srgb");
+  ASSERT_EQ(r.status, 0) << r.output;
+  softlight::Image b = softlight::read_png(big.string());
+  EXPECT_EQ(b.width(), 200);
+  // The top-left corner is background: pure red from the flag.
+  softlight::Vec4 corner = b.pixel(0, 0);
+  EXPECT_EQ(corner.x, 1.0f);
+  EXPECT_EQ(corner.y, 0.0f);
+}
+
+TEST(Cli, RenderMeshFileDirectly) {
+  fs::path dir = scratch_dir("mesh");
+  fs::path out = dir / "tetra.png";
+  Result r = run("render " + data("tetra.obj") + " -o " + out.string() + " --width 120 --height 90");
+  ASSERT_EQ(r.status, 0) << r.output;
+  softlight::Image img = softlight::read_png(out.string());
+  // Framed: the model covers the centre, and its green material shows.
+  softlight::Vec4 c = img.pixel(60, 45);
+  EXPECT_GT(c.y, c.x);
+  EXPECT_GT(c.y, 0.1f);
+}
+
+TEST(Cli, StandardOutputGetsThePng) {
+  fs::path dir = scratch_dir("stdout");
+  std::string cmd = std::string(SOFTLIGHT_CLI) + " render " + data("spheres.json") + " -o - > " +
+                    (dir / "piped.png").string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  softlight::Image img = softlight::read_png((dir / "piped.png").string());
+  EXPECT_EQ(img.width(), 160);
+}
+
+TEST(Cli, AovsAreWrittenBesideTheOutput) {
+  fs::path dir = scratch_dir("aov");
+  fs::path out = dir / "shot.png";
+  Result r = run("render " + data("spheres.json") + " -o " + out.string() + " --aov ambient,diffuse,specular,normal,depth");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* term : {"ambient", "diffuse", "specular", "normal", "depth"}) {
+    fs::path p = dir / (std::string("shot.") + term + ".png");
+    ASSERT_TRUE(fs::exists(p)) << p;
+    softlight::Image img = softlight::read_png(p.string());
+    EXPECT_EQ(img.width(), 160);
+  }
+  // Normals are colours around 0.5; depth is grey.
+  softlight::Image normal = softlight::read_png((dir / "shot.normal.png").string());
+  softlight::Vec4 n = normal.pixel(80, 80);
+  EXPECT_GT(n.y, 0.6f);  // the floor near the bottom faces up (eye-space +y)
+  softlight::Image depth = softlight::read_png((dir / "shot.depth.png").string());
+  softlight::Vec4 d = depth.pixel(80, 80);
+  EXPECT_EQ(d.x, d.y);
+  Result bad = run("render " + data("spheres.json") + " -o - --aov bogus");
+  EXPECT_EQ(bad.status, 2);
+}
+
+TEST(Cli, CompareMakesALabelledContactSheet) {
+  fs::path dir = scratch_dir("compare");
+  fs::path out = dir / "sheet.png";
+  Result r = run("compare " + data("spheres.json") + " --vary shading=flat,gouraud,phong -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  softlight::Image sheet = softlight::read_png(out.string());
+  EXPECT_GT(sheet.width(), 3 * 160);  // three panels side by side, with gaps
+  EXPECT_GT(sheet.height(), 90);
+  fs::path out2 = dir / "shininess.png";
+  r = run("compare " + data("spheres.json") + " --vary materials.red.shininess=4,16,64,128 -o " + out2.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = run("compare " + data("spheres.json") + " --vary lights.7.cutoff=10,20 -o " + (dir / "x.png").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("past the end"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BadSceneValueNamesFileLineAndColumn) {
+  fs::path dir = scratch_dir("bad_scene");
+  fs::path out = dir / "out.png";
+  Result r = run("render " + data("bad_cutoff.json") + " -o " + out.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("bad_cutoff.json:4:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cutoff"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  r = run("render " + data("broken.json") + " -o " + out.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("broken.json:"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, BadMeshesAndMissingFilesAreInputErrors) {
+  fs::path dir = scratch_dir("bad_mesh");
+  fs::path out = dir / "out.png";
+  for (const std::string& input : {data("bad_face.obj"), data("empty.stl"), data("missing.obj"), data("nothing.fbx")}) {
+    Result r = run("render " + input + " -o " + out.string());
+    EXPECT_EQ(r.status, 1) << input << ": " << r.output;
+    EXPECT_NE(r.output.find(fs::path(input).filename().string()), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+TEST(Cli, HugeImageIsRefusedBeforeRendering) {
+  fs::path dir = scratch_dir("huge");
+  Result r = run("render " + data("huge.json") + " -o " + (dir / "out.png").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("16384"), std::string::npos) << r.output;
+  r = run("render " + data("spheres.json") + " -o " + (dir / "out.png").string() + " --width 20000");
+  EXPECT_EQ(r.status, 2) << r.output;
+}
+
+TEST(Cli, ExistingOutputIsKeptWhenARenderFails) {
+  fs::path dir = scratch_dir("keep");
+  fs::path out = dir / "out.png";
+  { std::ofstream(out) << "precious"; }
+  Result r = run("render " + data("bad_cutoff.json") + " -o " + out.string());
+  EXPECT_EQ(r.status, 1);
+  std::ifstream in(out);
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(content, "precious");
 }
 
 TEST(Cli, MissingOutputIsAUsageError) {
@@ -88,6 +240,14 @@ TEST(Cli, UnwritableOutputFailsAndKeepsNothing) {
   Result r = run("demo -o " + (dir / "no" / "such" / "dir" / "out.png").string());
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("out.png"), std::string::npos) << r.output;
+}
+
+TEST(Cli, RenderHelpListsTheFlags) {
+  Result h = run("render --help");
+  EXPECT_EQ(h.status, 0);
+  for (const char* flag : {"--width", "--height", "--shading", "--reflection", "--viewer", "--threads",
+                           "--background", "--gamma", "--aov", "--quiet"})
+    EXPECT_NE(h.output.find(flag), std::string::npos) << flag;
 }
 
 TEST(Cli, VersionAndHelp) {

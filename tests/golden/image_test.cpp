@@ -17,9 +17,11 @@ namespace {
 
 const GoldenOptions kTolerance{2, 0.001};
 
-TEST(Golden, DefaultDemo) {
-  DemoScene demo = make_demo("default");
-  EXPECT_TRUE(matches_golden(render(demo.scene, demo.options), "demo_default", kTolerance));
+TEST(Golden, DemoScenes) {
+  for (const std::string& name : demo_names()) {
+    DemoScene demo = make_demo(name);
+    EXPECT_TRUE(matches_golden(render_demo(demo), "demo_" + name, kTolerance)) << name;
+  }
 }
 
 Scene lit_spheres() {
@@ -98,11 +100,12 @@ TEST(Golden, OrthographicTwoSidedSeparateSpecular) {
 
 TEST(Determinism, DemoIsBitIdenticalForOneTwoAndEightThreads) {
   DemoScene demo = make_demo("default");
-  demo.options.threads = 1;
-  Image one = render(demo.scene, demo.options);
+  RenderOptions options = demo.panels.front().options;
+  options.threads = 1;
+  Image one = render(demo.panels.front().scene, options);
   for (int threads : {2, 8}) {
-    demo.options.threads = threads;
-    Image other = render(demo.scene, demo.options);
+    options.threads = threads;
+    Image other = render(demo.panels.front().scene, options);
     ASSERT_EQ(other.row_bytes() * other.height(), one.row_bytes() * one.height());
     EXPECT_EQ(std::memcmp(one.data(), other.data(), one.row_bytes() * one.height()), 0)
         << threads << " threads";
