@@ -20,7 +20,7 @@ struct EyeLight {
   Vec3 ambient{0, 0, 0}, diffuse{1, 1, 1}, specular{1, 1, 1};
   Vec3 spot_direction{0, 0, -1};  // unit, eye space
   float spot_exponent = 0;
-  float spot_cutoff_degrees = 180;  // 180: no cone
+  float spot_cutoff_degrees = 180;  // 180: no cone; a directional light's cone weighs it as a whole
   float k0 = 1, k1 = 0, k2 = 0;
 };
 

@@ -44,6 +44,13 @@ void accumulate_light(const EyeLight& light, float shininess, float diffuse_floo
   const float lar = light.ambient.x, lag = light.ambient.y, lab = light.ambient.z;
   const float ldr = light.diffuse.x, ldg = light.diffuse.y, ldb = light.diffuse.z;
   const float lsr = light.specular.x, lsg = light.specular.y, lsb = light.specular.z;
+  // GL 2.1 section 2.14.1 applies a spot cone to directional lights too, with the
+  // light-to-surface direction -L the same everywhere: one weight for the whole light.
+  float directional_spot = 1.0f;
+  if (!kPositional && light.spot_cutoff_degrees != 180.0f) {
+    const float c = -(lx * sdx + ly * sdy + lz * sdz);
+    directional_spot = c >= cos_cutoff ? detail::fast_pow(std::max(c, 0.0f), spot_exp) : 0.0f;
+  }
   // Infinite viewer with a directional light: H is the same for every point.
   float hx_const = lx, hy_const = ly, hz_const = lz + 1.0f;
   {
@@ -83,7 +90,7 @@ void accumulate_light(const EyeLight& light, float shininess, float diffuse_floo
       tlx = lx;
       tly = ly;
       tlz = lz;
-      scale = 1.0f;
+      scale = directional_spot;
     }
     float n_dot_l = nx[i] * tlx + ny[i] * tly + nz[i] * tlz;
     float diff = std::max(n_dot_l, diffuse_floor) * scale;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -34,6 +35,10 @@ struct DrawState {
   bool two_sided = false;
   bool separate_specular = false;
   ColorMaterial color_material = ColorMaterial::kNone;
+  // Colour material of back faces under two-sided lighting (glColorMaterial(GL_FRONT,
+  // ...) leaves the back material alone); unset means the same as the front.
+  std::optional<ColorMaterial> back_color_material;
+  ColorMaterial back_color() const { return back_color_material.value_or(color_material); }
   CullMode cull = CullMode::kNone;
   // Which window-space winding is the front: counter-clockwise in GL's y-up window
   // coordinates (glFrontFace(GL_CCW)) unless false.

@@ -159,7 +159,7 @@ void light_vertices(const DrawState& s, RenderOutput output, VertexOut* out, int
         k.nz[i] = sign * v.normal[2];
         for (int c = 0; c < 4; ++c) k.col[c][i] = v.color[c];
       }
-      shade(s.lighting, material, s.color_material, k.points(n), k.terms());
+      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), k.points(n), k.terms());
       for (int i = 0; i < n; ++i) {
         VertexOut& v = out[base + i];
         if (side == 0)
@@ -446,7 +446,7 @@ void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, cons
         k.nz[i] = normal.z;
         for (int c = 0; c < 4; ++c) k.col[c][i] = (v0.color[c] + v1.color[c] + v2.color[c]) * (1.0f / 3.0f);
       }
-      shade(s.lighting, material, s.color_material, k.points(n), k.terms());
+      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), k.points(n), k.terms());
       for (int i = 0; i < n; ++i) {
         FlatColors& f = out[base + i];
         if (side == 0)
@@ -761,6 +761,9 @@ void Pipeline::Impl::run_tile(const Frame& frame, const SetupContext& ctx, const
       const int py0 = std::max(r.min_y, y0), py1 = std::min(r.max_y, y0 + h - 1);
       if (px0 > px1 || py0 > py1) continue;
       const float inv_area = 1.0f / static_cast<float>(e.area);
+      // Depth is affine in screen space. Written as z0 plus weighted differences, a plane
+      // of constant depth gives exactly that depth (no rounding of a weighted sum).
+      const float dz1 = r.z[1] - r.z[0], dz2 = r.z[2] - r.z[0];
       for (int py = py0; py <= py1; ++py) {
         const std::int64_t sy = std::int64_t(py) * kOne + kHalf;
         const std::int64_t sx0 = std::int64_t(px0) * kOne + kHalf;
@@ -770,9 +773,7 @@ void Pipeline::Impl::run_tile(const Frame& frame, const SetupContext& ctx, const
         const std::int64_t step0 = e.a[0] * kOne, step1 = e.a[1] * kOne, step2 = e.a[2] * kOne;
         for (int px = px0; px <= px1; ++px, e0 += step0, e1 += step1, e2 += step2) {
           if ((e0 | e1 | e2) < 0) continue;
-          // Depth is affine in screen space: barycentric weights of the window z.
-          float z = (static_cast<float>(e0) * r.z[0] + static_cast<float>(e1) * r.z[1] +
-                     static_cast<float>(e2) * r.z[2]) * inv_area;
+          float z = r.z[0] + (static_cast<float>(e1) * dz1 + static_cast<float>(e2) * dz2) * inv_area;
           const int i = (py - y0) * kTileSize + (px - x0);
           if (test && !depth_passes(s.depth_func, z, ts.depth[i])) continue;
           if (write) ts.depth[i] = z;
@@ -790,7 +791,8 @@ void Pipeline::Impl::run_tile(const Frame& frame, const SetupContext& ctx, const
   auto flush = [&] {
     if (batch == 0) return;
     const DrawState& s = frame.states[batch_state];
-    shade(s.lighting, batch_back && s.two_sided ? s.back : s.front, s.color_material,
+    const bool back = batch_back && s.two_sided;
+    shade(s.lighting, back ? s.back : s.front, back ? s.back_color() : s.color_material,
           k.points(batch), k.terms());
     for (int b = 0; b < batch; ++b) k.combined(b, s.separate_specular, frame.output, ts.color[ts.batch_pixel[b]]);
     batch = 0;

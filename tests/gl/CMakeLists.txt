@@ -1,1 +1,10 @@
-# GL conformance tests
+# GL conformance tests: every entry point's values, state queries, errors and that a
+# failing call changes nothing; rendering through OSMesa buffers. c_usage.c is
+# compiled as C to prove the headers work from C.
+softlight_test(gl_test gl
+  c_usage.c
+  conformance_test.cpp
+  lists_test.cpp
+  osmesa_test.cpp
+  render_test.cpp)
+target_link_libraries(gl_test PRIVATE softlight::gl)

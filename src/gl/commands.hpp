@@ -1,0 +1,98 @@
+// The commands a display list can hold, in the canonical form both the entry points
+// and list replay execute (GL 2.1 section 5.4: a list holds commands, not calls).
+// Entry points convert their arguments (integer colours, doubles, vectors) to these,
+// record them while a list is being compiled and execute them unless the list mode is
+// GL_COMPILE.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <initializer_list>
+
+#include "gl/context.hpp"
+
+namespace softlight::gl {
+
+enum class Op : std::uint16_t {
+  kBegin, kEnd, kVertex, kNormal, kColor, kTexCoord, kMaterial, kCallList, kCallLists,
+  // Everything from here on is an error between glBegin and glEnd (section 2.6.3).
+  kEnable, kDisable, kLight, kLightModel, kColorMaterial, kShadeModel, kHint,
+  kMatrixMode, kLoadIdentity, kLoadMatrix, kMultMatrix, kPushMatrix, kPopMatrix,
+  kTranslate, kRotate, kScale, kFrustum, kOrtho, kViewport, kDepthRange,
+  kClearColor, kClearDepth, kClear, kDepthFunc, kDepthMask, kCullFace, kFrontFace,
+  kPolygonMode, kScissor, kPointSize, kLineWidth, kListBase,
+};
+constexpr bool allowed_in_begin_end(Op op) { return op <= Op::kCallLists; }
+
+// One word of a recorded command.
+struct Word {
+  std::uint32_t bits;
+};
+inline Word W(std::uint32_t u) { return {u}; }
+inline Word W(float f) { return {std::bit_cast<std::uint32_t>(f)}; }
+inline float as_float(std::uint32_t w) { return std::bit_cast<float>(w); }
+
+// Appends a command to the list being compiled (lists.cpp).
+void record(Context& c, Op op, std::initializer_list<Word> payload);
+
+// Records the command when a list is being compiled, and returns from the calling
+// entry point unless the command must also be executed.
+#define SL_RECORD(op, ...)                          \
+  do {                                              \
+    if (c.recording()) {                            \
+      ::softlight::gl::record(c, op, {__VA_ARGS__}); \
+      if (!c.executing()) return;                   \
+    }                                               \
+  } while (0)
+
+// Executing the commands (state.cpp, matrix.cpp, vertex.cpp, flush.cpp, lists.cpp).
+void begin(Context& c, GLenum mode);
+void end(Context& c);
+void vertex(Context& c, Vec4 position);
+void set_normal(Context& c, Vec3 n);
+void set_color(Context& c, Vec4 color);
+void set_texcoord(Context& c, Vec4 t);
+void enable(Context& c, GLenum cap, bool on);
+// `vector`: the call was one of the v forms, which accept every parameter.
+void light(Context& c, GLenum light, GLenum pname, const float* v, bool vector);
+void light_model(Context& c, GLenum pname, const float* v, bool vector);
+void material(Context& c, GLenum face, GLenum pname, const float* v, bool vector);
+void color_material(Context& c, GLenum face, GLenum mode);
+void shade_model(Context& c, GLenum mode);
+void hint(Context& c, GLenum target, GLenum mode);
+void matrix_mode(Context& c, GLenum mode);
+void load_identity(Context& c);
+void load_matrix(Context& c, const Mat4& m);
+void mult_matrix(Context& c, const Mat4& m);
+void push_matrix(Context& c);
+void pop_matrix(Context& c);
+void translate(Context& c, float x, float y, float z);
+void rotate(Context& c, float degrees, float x, float y, float z);
+void scale(Context& c, float x, float y, float z);
+void frustum(Context& c, double l, double r, double b, double t, double n, double f);
+void ortho(Context& c, double l, double r, double b, double t, double n, double f);
+void viewport(Context& c, GLint x, GLint y, GLsizei w, GLsizei h);
+void depth_range(Context& c, double n, double f);
+void clear_color(Context& c, Vec4 v);
+void clear_depth(Context& c, double d);
+void clear(Context& c, GLbitfield mask);
+void depth_func(Context& c, GLenum func);
+void depth_mask(Context& c, bool flag);
+void cull_face(Context& c, GLenum mode);
+void front_face(Context& c, GLenum mode);
+void polygon_mode(Context& c, GLenum face, GLenum mode);
+void scissor(Context& c, GLint x, GLint y, GLsizei w, GLsizei h);
+void point_size(Context& c, float size);
+void line_width(Context& c, float width);
+void call_list(Context& c, GLuint list);
+void list_base(Context& c, GLuint base);
+
+// Shared helpers.
+GLenum hint_value(const Context& c, GLenum target);  // 0 for an unknown target
+bool is_primitive_mode(GLenum mode);
+// Looks up the light named by `light` (GL_LIGHT0 + i); null when it is not one.
+inline LightState* light_of(Context& c, GLenum light) {
+  return light >= GL_LIGHT0 && light < GL_LIGHT0 + kMaxLights ? &c.lights[light - GL_LIGHT0] : nullptr;
+}
+
+}  // namespace softlight::gl

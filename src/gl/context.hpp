@@ -1,0 +1,248 @@
+// The state of one GL context (GL 2.1 specification, chapter 6 state tables) and the
+// draws it has issued but not yet rendered. The GL layer is a front end (DESIGN.md):
+// this state becomes the engine's lights, materials and draws in a Frame, which
+// softlight::Pipeline renders into the program's OSMesa buffer.
+#pragma once
+
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+#include <vector>
+
+#include "raster/frame.hpp"
+#include "raster/pipeline.hpp"
+
+namespace softlight::gl {
+
+// Implementation limits (GL_MAX_* queries).
+constexpr int kMaxLights = 8;
+constexpr int kModelviewStackDepth = 32;
+constexpr int kProjectionStackDepth = 2;
+constexpr int kTextureStackDepth = 2;
+constexpr int kMaxListNesting = 64;
+constexpr int kMaxViewportSide = kMaxImageSide;
+// Display lists of one context (or of contexts sharing lists) may hold this many
+// bytes of recorded commands; beyond it a command raises GL_OUT_OF_MEMORY and the
+// list being compiled stops growing.
+constexpr std::size_t kListMemoryCap = std::size_t(256) << 20;
+// Pending vertices that force a flush, to bound the memory of a long frame.
+constexpr std::size_t kFlushVertexCount = std::size_t(1) << 20;
+// Widths and point sizes the rasterizer accepts (GL_*_RANGE queries); larger
+// requests are clamped to the maximum when drawing.
+constexpr float kMaxPointSize = 64.0f;
+constexpr float kMaxLineWidth = 64.0f;
+
+// One light's parameters as GL stores them (GL 2.1 table 6.11): position and spot
+// direction already in eye space, transformed by the modelview matrix current when
+// they were set.
+struct LightState {
+  Vec4 ambient{0, 0, 0, 1};
+  Vec4 diffuse{0, 0, 0, 1};   // light 0: (1, 1, 1, 1)
+  Vec4 specular{0, 0, 0, 1};  // light 0: (1, 1, 1, 1)
+  Vec4 position{0, 0, 1, 0};
+  Vec3 spot_direction{0, 0, -1};
+  float spot_exponent = 0;
+  float spot_cutoff = 180;
+  float constant_attenuation = 1, linear_attenuation = 0, quadratic_attenuation = 0;
+  bool enabled = false;
+};
+
+// A material as GL stores it (GL 2.1 table 6.10), alpha included.
+struct MaterialState {
+  Vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};
+  Vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};
+  Vec4 specular{0, 0, 0, 1};
+  Vec4 emission{0, 0, 0, 1};
+  float shininess = 0;
+};
+
+// One client-side vertex array (glVertexPointer and friends).
+struct ArrayState {
+  bool enabled = false;
+  GLint size = 4;
+  GLenum type = GL_FLOAT;
+  GLsizei stride = 0;  // as given; 0 means tightly packed
+  const void* pointer = nullptr;
+};
+
+struct MatrixStack {
+  MatrixStack() : matrices(1) {}
+  std::vector<Mat4> matrices;  // back() is the top; starts with the identity
+  int max_depth = 1;
+  Mat4& top() { return matrices.back(); }
+  const Mat4& top() const { return matrices.back(); }
+};
+
+// A recorded display list: commands as a tagged vector of 32-bit words (lists.cpp).
+struct DisplayList {
+  std::vector<std::uint32_t> words;
+};
+
+// The display lists of a context, shared by contexts created with a share list.
+struct ListStore {
+  std::mutex mutex;
+  std::unordered_map<GLuint, std::shared_ptr<const DisplayList>> lists;
+  std::size_t bytes = 0;  // recorded bytes of all lists, against kListMemoryCap
+};
+
+// A draw issued since the last flush; the Frame's Draw is built from it at flush time,
+// when the vertex arrays below no longer move.
+struct PendingDraw {
+  Primitive primitive = Primitive::kTriangles;
+  std::uint32_t first_vertex = 0, vertex_count = 0;
+  std::uint32_t first_index = 0, index_count = 0;
+  std::uint32_t state = 0;  // index into Context::frame_states
+  Mat4 eye_from_model;
+};
+
+enum class ColorFormat { kRgba, kBgra, kArgb, kRgb, kBgr };
+
+struct Context {
+  explicit Context(ColorFormat format, int depth_bits, int stencil_bits, int accum_bits,
+                   std::shared_ptr<ListStore> lists);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  // ---- errors (GL 2.1 section 2.5): the first error is kept until glGetError.
+  GLenum error = GL_NO_ERROR;
+  void set_error(GLenum e) {
+    if (error == GL_NO_ERROR) error = e;
+  }
+
+  // ---- the OSMesa surface
+  ColorFormat format;
+  int depth_bits, stencil_bits, accum_bits;
+  void* buffer = nullptr;
+  GLenum buffer_type = 0;
+  int width = 0, height = 0;
+  int row_length = 0;  // OSMESA_ROW_LENGTH in pixels; 0: the buffer width
+  bool y_up = true;    // OSMESA_Y_UP: row 0 of the buffer is the bottom of the picture
+  bool clamp_float = false;  // OSMesaColorClamp
+  bool ever_current = false;
+  std::vector<float> depth;  // width * height window depths, row 0 at the top
+  std::vector<std::uint8_t> depth_export;  // OSMesaGetDepthBuffer's copy
+  std::unique_ptr<Pipeline> pipeline;
+  ColorTarget color_target() const;
+  int bytes_per_pixel() const;
+
+  // ---- transformation state (table 6.5)
+  GLenum matrix_mode = GL_MODELVIEW;
+  MatrixStack modelview, projection, texture;
+  MatrixStack& current_stack();
+  int viewport[4] = {0, 0, 0, 0};
+  float depth_range[2] = {0, 1};
+  bool normalize = false, rescale_normal = false;
+
+  // ---- current values (table 6.3)
+  Vec4 color{1, 1, 1, 1};
+  Vec3 normal{0, 0, 1};
+  Vec4 texcoord{0, 0, 0, 1};
+
+  // ---- lighting (tables 6.9 to 6.11)
+  bool lighting = false;
+  GLenum shade_model = GL_SMOOTH;
+  bool color_material = false;
+  GLenum color_material_face = GL_FRONT_AND_BACK;
+  GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+  Vec4 light_model_ambient{0.2f, 0.2f, 0.2f, 1.0f};
+  bool local_viewer = false, two_side = false;
+  GLenum color_control = GL_SINGLE_COLOR;
+  MaterialState material[2];  // front, back
+  LightState lights[kMaxLights];
+  // Writes the current colour into the material properties glColorMaterial names
+  // (GL 2.1 section 2.14.3), while GL_COLOR_MATERIAL is enabled.
+  void apply_color_material();
+
+  // ---- rasterization and per-fragment state (tables 6.12, 6.14, 6.19)
+  float point_size = 1, line_width = 1;
+  bool cull_face = false;
+  GLenum cull_face_mode = GL_BACK;
+  GLenum front_face = GL_CCW;
+  GLenum polygon_mode[2] = {GL_FILL, GL_FILL};  // front, back
+  bool scissor_test = false;
+  int scissor[4] = {0, 0, 0, 0};
+  bool depth_test = false;
+  GLenum depth_func = GL_LESS;
+  bool depth_mask = true;
+  bool dither = true;  // accepted, no effect (8-bit output is not dithered)
+  Vec4 clear_color{0, 0, 0, 0};
+  float clear_depth = 1;
+  GLenum hints[6] = {GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE};
+
+  // ---- pixel store (table 6.17): pack[] and unpack[] hold swap bytes, lsb first,
+  // row length, skip rows, skip pixels, alignment.
+  int pack[6] = {0, 0, 0, 0, 0, 4};
+  int unpack[6] = {0, 0, 0, 0, 0, 4};
+
+  // ---- vertex arrays (table 6.6)
+  ArrayState vertex_array, normal_array, color_array, texcoord_array;
+
+  // ---- glBegin / glEnd
+  bool in_begin_end = false;
+  GLenum begin_mode = GL_POINTS;
+  std::uint32_t begin_first = 0;  // first vertex of the primitive in positions
+
+  // ---- display lists (table 6.37 and section 5.4)
+  std::shared_ptr<ListStore> list_store;
+  GLuint list_base = 0;
+  GLuint compiling_list = 0;  // 0: not compiling
+  GLenum compiling_mode = 0;
+  std::vector<std::uint32_t> compiling_words;
+  bool compiling_overflowed = false;
+  int list_depth = 0;  // nesting of glCallList execution
+  // True when a command must be recorded into the list being compiled.
+  bool recording() const { return compiling_list != 0 && list_depth == 0; }
+  // True when a command must also be executed (not compiling, or compile and execute).
+  bool executing() const { return compiling_list == 0 || compiling_mode == GL_COMPILE_AND_EXECUTE || list_depth > 0; }
+
+  // ---- draws since the last flush
+  std::vector<Vec4> positions;
+  std::vector<Vec3> normals;
+  std::vector<Vec4> colors;
+  std::vector<Vec2> texcoords;
+  std::vector<std::uint32_t> indices;
+  std::vector<PendingDraw> draws;
+  std::vector<DrawState> frame_states;
+  std::uint64_t state_serial = 1;        // bumped by every change that a DrawState holds
+  std::uint64_t snapshot_serial = 0;     // serial of frame_states.back()
+  bool pending_clear_color = false, pending_clear_depth = false;
+  Vec4 pending_clear_color_value{0, 0, 0, 0};
+  float pending_clear_depth_value = 1;
+  WindowRect pending_clear_rect;
+
+  void state_changed() { ++state_serial; }
+  // The index in frame_states of a snapshot of the current draw state.
+  std::uint32_t draw_state_index();
+  DrawState make_draw_state() const;
+  // Renders pending clears and draws into the buffer (flush.cpp).
+  void flush();
+  // Flushes before a change of state that the whole Frame shares (projection,
+  // viewport, depth range), so draws already issued keep the old value.
+  void frame_state_changing() {
+    if (!draws.empty()) flush();
+  }
+  bool has_pending() const { return !draws.empty() || pending_clear_color || pending_clear_depth; }
+};
+
+// The context current on the calling thread, or null.
+Context* current_context();
+void set_current_context(Context* c);
+
+// Converts signed and unsigned integer components to floats as GL 2.1 table 2.9 says.
+inline float normalized(GLbyte v) { return (2.0f * v + 1.0f) / 255.0f; }
+inline float normalized(GLubyte v) { return v / 255.0f; }
+inline float normalized(GLshort v) { return (2.0f * v + 1.0f) / 65535.0f; }
+inline float normalized(GLushort v) { return v / 65535.0f; }
+inline float normalized(GLint v) { return static_cast<float>((2.0 * v + 1.0) / 4294967295.0); }
+inline float normalized(GLuint v) { return static_cast<float>(v / 4294967295.0); }
+inline float normalized(GLfloat v) { return v; }
+inline float normalized(GLdouble v) { return static_cast<float>(v); }
+
+}  // namespace softlight::gl

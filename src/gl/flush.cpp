@@ -1,0 +1,325 @@
+// Rendering what was issued: pending clears and draws become one Frame for
+// softlight::Pipeline, written into the program's OSMesa buffer. Also glClear,
+// glReadPixels, glPixelStore, glFlush and glFinish.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <new>
+
+#include "gl/api.hpp"
+#include "gl/commands.hpp"
+
+namespace softlight::gl {
+
+int Context::bytes_per_pixel() const {
+  if (buffer_type == GL_FLOAT) return 16;
+  return format == ColorFormat::kRgb || format == ColorFormat::kBgr ? 3 : 4;
+}
+
+ColorTarget Context::color_target() const {
+  ColorTarget t;
+  t.width = width;
+  t.height = height;
+  const std::ptrdiff_t row_bytes = std::ptrdiff_t(row_length > 0 ? row_length : width) * bytes_per_pixel();
+  // The pipeline's row 0 is the top of the picture. With OSMESA_Y_UP (the default)
+  // the buffer's row 0 is the bottom: start at its last row and walk back.
+  if (y_up) {
+    t.data = static_cast<std::uint8_t*>(buffer) + row_bytes * (height - 1);
+    t.row_stride = -row_bytes;
+  } else {
+    t.data = static_cast<std::uint8_t*>(buffer);
+    t.row_stride = row_bytes;
+  }
+  if (buffer_type == GL_FLOAT) {
+    t.format = TargetFormat::kRgba32f;
+  } else {
+    switch (format) {
+      case ColorFormat::kRgba: t.format = TargetFormat::kRgba8; break;
+      case ColorFormat::kBgra: t.format = TargetFormat::kBgra8; break;
+      case ColorFormat::kArgb: t.format = TargetFormat::kArgb8; break;
+      case ColorFormat::kRgb: t.format = TargetFormat::kRgb8; break;
+      case ColorFormat::kBgr: t.format = TargetFormat::kBgr8; break;
+    }
+  }
+  t.gamma = Gamma::kLinear;
+  t.clamp = clamp_float;
+  return t;
+}
+
+void Context::flush() {
+  if (!has_pending()) return;
+  if (!buffer || width < 1 || height < 1) {
+    draws.clear();
+    pending_clear_color = pending_clear_depth = false;
+    return;
+  }
+  Frame frame;
+  frame.output = RenderOutput::kColor;
+  frame.clip_from_eye = projection.top();
+  frame.viewport.x = viewport[0];
+  frame.viewport.y = viewport[1];
+  frame.viewport.width = viewport[2];
+  frame.viewport.height = viewport[3];
+  frame.viewport.depth_near = depth_range[0];
+  frame.viewport.depth_far = depth_range[1];
+  frame.clear_color = pending_clear_color;
+  frame.clear_color_value = pending_clear_color_value;
+  frame.clear_depth = pending_clear_depth;
+  frame.clear_depth_value = pending_clear_depth_value;
+  frame.clear_rect = pending_clear_rect;
+  // A zero-sized viewport draws nothing (the engine reads 0 as "the whole target").
+  if (viewport[2] > 0 && viewport[3] > 0) {
+    frame.states = std::move(frame_states);
+    frame.draws.reserve(draws.size());
+    for (const PendingDraw& p : draws) {
+      Draw d;
+      d.geometry.primitive = p.primitive;
+      d.geometry.positions = std::span<const Vec4>(positions.data() + p.first_vertex, p.vertex_count);
+      d.geometry.normals = std::span<const Vec3>(normals.data() + p.first_vertex, p.vertex_count);
+      d.geometry.colors = std::span<const Vec4>(colors.data() + p.first_vertex, p.vertex_count);
+      d.geometry.texcoords = std::span<const Vec2>(texcoords.data() + p.first_vertex, p.vertex_count);
+      d.geometry.indices = std::span<const std::uint32_t>(indices.data() + p.first_index, p.index_count);
+      d.eye_from_model = p.eye_from_model;
+      d.eye_from_model_normal = normal_matrix(p.eye_from_model);
+      d.state = p.state;
+      frame.draws.push_back(d);
+    }
+  }
+  if (!pipeline) pipeline = std::make_unique<Pipeline>();
+  try {
+    pipeline->render(frame, color_target(), depth.data());
+  } catch (const std::bad_alloc&) {
+    set_error(GL_OUT_OF_MEMORY);
+  } catch (...) {
+    // The engine rejects frames beyond its limits; GL has no other error for it.
+    set_error(GL_OUT_OF_MEMORY);
+  }
+  positions.clear();
+  normals.clear();
+  colors.clear();
+  texcoords.clear();
+  indices.clear();
+  draws.clear();
+  frame_states.clear();
+  snapshot_serial = 0;
+  pending_clear_color = pending_clear_depth = false;
+  pending_clear_rect = {};
+}
+
+void clear_color(Context& c, Vec4 v) {
+  auto clamp01 = [](float x) { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; };
+  c.clear_color = {clamp01(v.x), clamp01(v.y), clamp01(v.z), clamp01(v.w)};
+}
+
+void clear_depth(Context& c, double d) { c.clear_depth = static_cast<float>(d > 0.0 ? (d < 1.0 ? d : 1.0) : 0.0); }
+
+void clear(Context& c, GLbitfield mask) {
+  constexpr GLbitfield kValid = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+  if (mask & ~kValid) return c.set_error(GL_INVALID_VALUE);
+  const bool color = (mask & GL_COLOR_BUFFER_BIT) != 0;
+  // The depth write mask applies to clears too (GL 2.1 section 4.2.3).
+  const bool depth = (mask & GL_DEPTH_BUFFER_BIT) != 0 && c.depth_bits > 0 && c.depth_mask;
+  if (!color && !depth) return;
+  WindowRect rect;
+  if (c.scissor_test) {
+    rect = {c.scissor[0], c.scissor[1], c.scissor[2], c.scissor[3]};
+    // Clip to the buffer here: an empty rectangle means "everything" to the engine.
+    const int x0 = std::max(rect.x, 0), y0 = std::max(rect.y, 0);
+    const int x1 = std::min<long long>(static_cast<long long>(rect.x) + rect.width, c.width);
+    const int y1 = std::min<long long>(static_cast<long long>(rect.y) + rect.height, c.height);
+    if (x1 <= x0 || y1 <= y0) return;
+    rect = {x0, y0, x1 - x0, y1 - y0};
+    if (x0 == 0 && y0 == 0 && x1 == c.width && y1 == c.height) rect = {};
+  }
+  // A clear is the start of the next Frame: render what came before it, and any
+  // earlier clear it cannot be merged with.
+  const bool same_rect = rect.x == c.pending_clear_rect.x && rect.y == c.pending_clear_rect.y &&
+                         rect.width == c.pending_clear_rect.width && rect.height == c.pending_clear_rect.height;
+  if (!c.draws.empty() || (c.has_pending() && !same_rect)) c.flush();
+  if (color) {
+    c.pending_clear_color = true;
+    c.pending_clear_color_value = c.clear_color;
+  }
+  if (depth) {
+    c.pending_clear_depth = true;
+    c.pending_clear_depth_value = c.clear_depth;
+  }
+  c.pending_clear_rect = rect;
+}
+
+namespace {
+
+// Index of a pixel-store parameter in Context::pack / unpack.
+int pixel_store_slot(GLenum pname, bool& pack) {
+  pack = true;
+  switch (pname) {
+    case GL_PACK_SWAP_BYTES: return 0;
+    case GL_PACK_LSB_FIRST: return 1;
+    case GL_PACK_ROW_LENGTH: return 2;
+    case GL_PACK_SKIP_ROWS: return 3;
+    case GL_PACK_SKIP_PIXELS: return 4;
+    case GL_PACK_ALIGNMENT: return 5;
+    default: break;
+  }
+  pack = false;
+  switch (pname) {
+    case GL_UNPACK_SWAP_BYTES: return 0;
+    case GL_UNPACK_LSB_FIRST: return 1;
+    case GL_UNPACK_ROW_LENGTH: return 2;
+    case GL_UNPACK_SKIP_ROWS: return 3;
+    case GL_UNPACK_SKIP_PIXELS: return 4;
+    case GL_UNPACK_ALIGNMENT: return 5;
+    default: return -1;
+  }
+}
+
+void pixel_store(Context& c, GLenum pname, GLint value) {
+  bool pack = false;
+  const int slot = pixel_store_slot(pname, pack);
+  if (slot < 0) return c.set_error(GL_INVALID_ENUM);
+  if (slot == 5 && value != 1 && value != 2 && value != 4 && value != 8) return c.set_error(GL_INVALID_VALUE);
+  if (slot >= 2 && slot <= 4 && value < 0) return c.set_error(GL_INVALID_VALUE);
+  if (slot <= 1) value = value != 0;
+  (pack ? c.pack : c.unpack)[slot] = value;
+}
+
+// The colour of window pixel (x, y) (y up) as floats.
+void read_color(const Context& c, const ColorTarget& t, int x, int y, float* rgba) {
+  const std::uint8_t* row = t.data + t.row_stride * (c.height - 1 - y);
+  auto u = [](std::uint8_t v) { return v / 255.0f; };
+  switch (t.format) {
+    case TargetFormat::kRgba8: {
+      const std::uint8_t* p = row + 4 * x;
+      rgba[0] = u(p[0]), rgba[1] = u(p[1]), rgba[2] = u(p[2]), rgba[3] = u(p[3]);
+      break;
+    }
+    case TargetFormat::kBgra8: {
+      const std::uint8_t* p = row + 4 * x;
+      rgba[0] = u(p[2]), rgba[1] = u(p[1]), rgba[2] = u(p[0]), rgba[3] = u(p[3]);
+      break;
+    }
+    case TargetFormat::kArgb8: {
+      const std::uint8_t* p = row + 4 * x;
+      rgba[0] = u(p[1]), rgba[1] = u(p[2]), rgba[2] = u(p[3]), rgba[3] = u(p[0]);
+      break;
+    }
+    case TargetFormat::kRgb8: {
+      const std::uint8_t* p = row + 3 * x;
+      rgba[0] = u(p[0]), rgba[1] = u(p[1]), rgba[2] = u(p[2]), rgba[3] = 1.0f;
+      break;
+    }
+    case TargetFormat::kBgr8: {
+      const std::uint8_t* p = row + 3 * x;
+      rgba[0] = u(p[2]), rgba[1] = u(p[1]), rgba[2] = u(p[0]), rgba[3] = 1.0f;
+      break;
+    }
+    case TargetFormat::kRgba32f: std::memcpy(rgba, row + 16 * x, 16); break;
+  }
+}
+
+}  // namespace
+
+namespace api {
+
+void glClearColor(Context& c, GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+  SL_RECORD(Op::kClearColor, W(r), W(g), W(b), W(a));
+  clear_color(c, {r, g, b, a});
+}
+
+void glClearDepth(Context& c, GLclampd d) {
+  SL_RECORD(Op::kClearDepth, W(static_cast<float>(d)));
+  clear_depth(c, d);
+}
+
+void glClear(Context& c, GLbitfield mask) {
+  SL_RECORD(Op::kClear, W(mask));
+  clear(c, mask);
+}
+
+void glPixelStorei(Context& c, GLenum pname, GLint param) { pixel_store(c, pname, param); }
+
+void glPixelStoref(Context& c, GLenum pname, GLfloat param) {
+  // Booleans are true when nonzero; integers round (GL 2.1 section 3.6.1).
+  if (pname == GL_PACK_SWAP_BYTES || pname == GL_PACK_LSB_FIRST || pname == GL_UNPACK_SWAP_BYTES ||
+      pname == GL_UNPACK_LSB_FIRST)
+    return pixel_store(c, pname, param != 0.0f);
+  pixel_store(c, pname, static_cast<GLint>(std::lround(param)));
+}
+
+void glFlush(Context& c) { c.flush(); }
+void glFinish(Context& c) { c.flush(); }
+
+void glReadPixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                  GLvoid* pixels) {
+  if (width < 0 || height < 0) return c.set_error(GL_INVALID_VALUE);
+  int components = 0;
+  switch (format) {
+    case GL_RGBA: case GL_BGRA: components = 4; break;
+    case GL_RGB: case GL_BGR: components = 3; break;
+    case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE: case GL_DEPTH_COMPONENT:
+      components = 1;
+      break;
+    case GL_LUMINANCE_ALPHA: components = 2; break;
+    default: return c.set_error(GL_INVALID_ENUM);
+  }
+  int component_bytes = 0;
+  switch (type) {
+    case GL_UNSIGNED_BYTE: component_bytes = 1; break;
+    case GL_FLOAT: component_bytes = 4; break;
+    default: return c.set_error(GL_INVALID_ENUM);
+  }
+  if (format == GL_DEPTH_COMPONENT && c.depth_bits == 0) return c.set_error(GL_INVALID_OPERATION);
+  if (!pixels || width == 0 || height == 0 || !c.buffer) return;
+  c.flush();
+  // Pack state (GL 2.1 section 4.3.2): rows of row_length (or width) groups, each row
+  // starting at a multiple of the alignment; skips move the start.
+  const std::size_t group = std::size_t(components) * component_bytes;
+  const std::size_t row_groups = c.pack[2] > 0 ? std::size_t(c.pack[2]) : std::size_t(width);
+  const std::size_t align = static_cast<std::size_t>(c.pack[5]);
+  const std::size_t row_bytes = (row_groups * group + align - 1) / align * align;
+  unsigned char* base = static_cast<unsigned char*>(pixels) + std::size_t(c.pack[3]) * row_bytes +
+                        std::size_t(c.pack[4]) * group;
+  const ColorTarget t = c.color_target();
+  const bool depth_read = format == GL_DEPTH_COMPONENT;
+  for (int j = 0; j < height; ++j) {
+    const long long wy = static_cast<long long>(y) + j;
+    if (wy < 0 || wy >= c.height) continue;  // outside the buffer: left as it is
+    unsigned char* out_row = base + std::size_t(j) * row_bytes;
+    for (int i = 0; i < width; ++i) {
+      const long long wx = static_cast<long long>(x) + i;
+      if (wx < 0 || wx >= c.width) continue;
+      float v[4];
+      if (depth_read) {
+        v[0] = c.depth[std::size_t(c.height - 1 - wy) * c.width + std::size_t(wx)];
+      } else {
+        float rgba[4];
+        read_color(c, t, static_cast<int>(wx), static_cast<int>(wy), rgba);
+        switch (format) {
+          case GL_RGBA: std::copy(rgba, rgba + 4, v); break;
+          case GL_RGB: std::copy(rgba, rgba + 3, v); break;
+          case GL_BGRA: v[0] = rgba[2], v[1] = rgba[1], v[2] = rgba[0], v[3] = rgba[3]; break;
+          case GL_BGR: v[0] = rgba[2], v[1] = rgba[1], v[2] = rgba[0]; break;
+          case GL_RED: v[0] = rgba[0]; break;
+          case GL_GREEN: v[0] = rgba[1]; break;
+          case GL_BLUE: v[0] = rgba[2]; break;
+          case GL_ALPHA: v[0] = rgba[3]; break;
+          // Luminance is the sum R + G + B, clamped (GL 2.1 section 4.3.2).
+          case GL_LUMINANCE: v[0] = std::min(rgba[0] + rgba[1] + rgba[2], 1.0f); break;
+          case GL_LUMINANCE_ALPHA: v[0] = std::min(rgba[0] + rgba[1] + rgba[2], 1.0f), v[1] = rgba[3]; break;
+          default: break;
+        }
+      }
+      unsigned char* out = out_row + std::size_t(i) * group;
+      for (int k = 0; k < components; ++k) {
+        if (type == GL_FLOAT) {
+          std::memcpy(out + 4 * k, &v[k], 4);
+        } else {
+          out[k] = to_unorm8(v[k]);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace api
+}  // namespace softlight::gl

@@ -1,0 +1,316 @@
+// Display lists (GL 2.1 section 5.4). A list is a tagged vector of 32-bit words: a
+// header word (opcode in the low 16 bits, payload length in the high 16) followed by
+// the payload. Lists live in a ListStore that contexts created with a share list
+// share, under a mutex; replay holds a reference to the list, so deleting it while it
+// runs is safe.
+#include <algorithm>
+#include <cstring>
+
+#include "gl/api.hpp"
+#include "gl/commands.hpp"
+
+namespace softlight::gl {
+
+void record(Context& c, Op op, std::initializer_list<Word> payload) {
+  if (c.compiling_overflowed) return;
+  const std::size_t bytes = (1 + payload.size()) * sizeof(std::uint32_t);
+  {
+    std::lock_guard<std::mutex> lock(c.list_store->mutex);
+    const std::size_t in_progress = c.compiling_words.size() * sizeof(std::uint32_t);
+    if (c.list_store->bytes + in_progress + bytes > kListMemoryCap) {
+      c.compiling_overflowed = true;
+      c.set_error(GL_OUT_OF_MEMORY);
+      return;
+    }
+  }
+  c.compiling_words.push_back(static_cast<std::uint32_t>(op) | (static_cast<std::uint32_t>(payload.size()) << 16));
+  for (Word w : payload) c.compiling_words.push_back(w.bits);
+}
+
+namespace {
+
+double as_double(const std::uint32_t* w) {
+  return std::bit_cast<double>(std::uint64_t(w[0]) | (std::uint64_t(w[1]) << 32));
+}
+
+Mat4 as_matrix(const std::uint32_t* w) {
+  Mat4 m;
+  for (int col = 0; col < 4; ++col)
+    for (int row = 0; row < 4; ++row) m.m[col][row] = as_float(w[col * 4 + row]);
+  return m;
+}
+
+std::shared_ptr<const DisplayList> find_list(Context& c, GLuint name) {
+  std::lock_guard<std::mutex> lock(c.list_store->mutex);
+  auto it = c.list_store->lists.find(name);
+  return it == c.list_store->lists.end() ? nullptr : it->second;
+}
+
+void execute(Context& c, const DisplayList& list) {
+  const std::uint32_t* w = list.words.data();
+  const std::uint32_t* const end_words = w + list.words.size();
+  while (w < end_words) {
+    const Op op = static_cast<Op>(*w & 0xFFFF);
+    const std::uint32_t length = *w >> 16;
+    const std::uint32_t* a = w + 1;
+    w = a + length;
+    if (c.in_begin_end && !allowed_in_begin_end(op)) {
+      c.set_error(GL_INVALID_OPERATION);
+      continue;
+    }
+    auto f = [&](int i) { return as_float(a[i]); };
+    auto i32 = [&](int i) { return static_cast<GLint>(a[i]); };
+    switch (op) {
+      case Op::kBegin: begin(c, a[0]); break;
+      case Op::kEnd: end(c); break;
+      case Op::kVertex: vertex(c, {f(0), f(1), f(2), f(3)}); break;
+      case Op::kNormal: set_normal(c, {f(0), f(1), f(2)}); break;
+      case Op::kColor: set_color(c, {f(0), f(1), f(2), f(3)}); break;
+      case Op::kTexCoord: set_texcoord(c, {f(0), f(1), f(2), f(3)}); break;
+      case Op::kMaterial: {
+        const float v[4] = {f(3), f(4), f(5), f(6)};
+        material(c, a[0], a[1], v, a[2] != 0);
+        break;
+      }
+      case Op::kCallList: call_list(c, a[0]); break;
+      case Op::kCallLists:
+        for (std::uint32_t k = 0; k < length; ++k) call_list(c, c.list_base + a[k]);
+        break;
+      case Op::kEnable: enable(c, a[0], true); break;
+      case Op::kDisable: enable(c, a[0], false); break;
+      case Op::kLight: {
+        const float v[4] = {f(3), f(4), f(5), f(6)};
+        light(c, a[0], a[1], v, a[2] != 0);
+        break;
+      }
+      case Op::kLightModel: {
+        const float v[4] = {f(2), f(3), f(4), f(5)};
+        light_model(c, a[0], v, a[1] != 0);
+        break;
+      }
+      case Op::kColorMaterial: color_material(c, a[0], a[1]); break;
+      case Op::kShadeModel: shade_model(c, a[0]); break;
+      case Op::kHint: hint(c, a[0], a[1]); break;
+      case Op::kMatrixMode: matrix_mode(c, a[0]); break;
+      case Op::kLoadIdentity: load_identity(c); break;
+      case Op::kLoadMatrix: load_matrix(c, as_matrix(a)); break;
+      case Op::kMultMatrix: mult_matrix(c, as_matrix(a)); break;
+      case Op::kPushMatrix: push_matrix(c); break;
+      case Op::kPopMatrix: pop_matrix(c); break;
+      case Op::kTranslate: translate(c, f(0), f(1), f(2)); break;
+      case Op::kRotate: rotate(c, f(0), f(1), f(2), f(3)); break;
+      case Op::kScale: scale(c, f(0), f(1), f(2)); break;
+      case Op::kFrustum:
+        frustum(c, as_double(a), as_double(a + 2), as_double(a + 4), as_double(a + 6), as_double(a + 8),
+                as_double(a + 10));
+        break;
+      case Op::kOrtho:
+        ortho(c, as_double(a), as_double(a + 2), as_double(a + 4), as_double(a + 6), as_double(a + 8),
+              as_double(a + 10));
+        break;
+      case Op::kViewport: viewport(c, i32(0), i32(1), i32(2), i32(3)); break;
+      case Op::kDepthRange: depth_range(c, as_double(a), as_double(a + 2)); break;
+      case Op::kClearColor: clear_color(c, {f(0), f(1), f(2), f(3)}); break;
+      case Op::kClearDepth: clear_depth(c, f(0)); break;
+      case Op::kClear: clear(c, a[0]); break;
+      case Op::kDepthFunc: depth_func(c, a[0]); break;
+      case Op::kDepthMask: depth_mask(c, a[0] != 0); break;
+      case Op::kCullFace: cull_face(c, a[0]); break;
+      case Op::kFrontFace: front_face(c, a[0]); break;
+      case Op::kPolygonMode: polygon_mode(c, a[0], a[1]); break;
+      case Op::kScissor: scissor(c, i32(0), i32(1), i32(2), i32(3)); break;
+      case Op::kPointSize: point_size(c, f(0)); break;
+      case Op::kLineWidth: line_width(c, f(0)); break;
+      case Op::kListBase: list_base(c, a[0]); break;
+    }
+  }
+}
+
+// The list names glCallLists(n, type, lists) reads, before the list base is added
+// (GL 2.1 section 5.4); false for an unknown type.
+bool read_list_names(GLsizei n, GLenum type, const GLvoid* lists, std::vector<std::uint32_t>& out) {
+  const unsigned char* p = static_cast<const unsigned char*>(lists);
+  out.resize(static_cast<std::size_t>(n));
+  for (GLsizei k = 0; k < n; ++k) {
+    std::uint32_t v = 0;
+    switch (type) {
+      case GL_BYTE: v = static_cast<std::uint32_t>(static_cast<std::int32_t>(reinterpret_cast<const GLbyte*>(p)[k])); break;
+      case GL_UNSIGNED_BYTE: v = p[k]; break;
+      case GL_SHORT: {
+        GLshort s;
+        std::memcpy(&s, p + 2 * std::size_t(k), 2);
+        v = static_cast<std::uint32_t>(static_cast<std::int32_t>(s));
+        break;
+      }
+      case GL_UNSIGNED_SHORT: {
+        GLushort s;
+        std::memcpy(&s, p + 2 * std::size_t(k), 2);
+        v = s;
+        break;
+      }
+      case GL_INT:
+      case GL_UNSIGNED_INT:
+      case GL_FLOAT: {
+        std::uint32_t u;
+        std::memcpy(&u, p + 4 * std::size_t(k), 4);
+        if (type == GL_FLOAT) {
+          float fl;
+          std::memcpy(&fl, &u, 4);
+          u = static_cast<std::uint32_t>(static_cast<std::int64_t>(fl));
+        }
+        v = u;
+        break;
+      }
+      // Names made of bytes, most significant first.
+      case GL_2_BYTES: v = (std::uint32_t(p[2 * k]) << 8) | p[2 * k + 1]; break;
+      case GL_3_BYTES: v = (std::uint32_t(p[3 * k]) << 16) | (std::uint32_t(p[3 * k + 1]) << 8) | p[3 * k + 2]; break;
+      case GL_4_BYTES:
+        v = (std::uint32_t(p[4 * k]) << 24) | (std::uint32_t(p[4 * k + 1]) << 16) | (std::uint32_t(p[4 * k + 2]) << 8) |
+            p[4 * k + 3];
+        break;
+      default: return false;
+    }
+    out[static_cast<std::size_t>(k)] = v;
+  }
+  return true;
+}
+
+}  // namespace
+
+void call_list(Context& c, GLuint name) {
+  // Calls nested deeper than GL_MAX_LIST_NESTING are ignored (section 5.4).
+  if (c.list_depth >= kMaxListNesting) return;
+  std::shared_ptr<const DisplayList> list = find_list(c, name);
+  if (!list) return;
+  ++c.list_depth;
+  try {
+    execute(c, *list);
+  } catch (...) {
+    --c.list_depth;
+    throw;
+  }
+  --c.list_depth;
+}
+
+void list_base(Context& c, GLuint base) { c.list_base = base; }
+
+namespace api {
+
+GLuint glGenLists(Context& c, GLsizei range) {
+  if (range < 0) {
+    c.set_error(GL_INVALID_VALUE);
+    return 0;
+  }
+  if (range == 0) return 0;
+  std::lock_guard<std::mutex> lock(c.list_store->mutex);
+  auto& lists = c.list_store->lists;
+  // The first run of `range` unused names, each made an empty list.
+  GLuint first = 1;
+  for (;;) {
+    if (std::uint64_t(first) + std::uint64_t(range) - 1 > 0xFFFFFFFFull) return 0;
+    GLuint k = 0;
+    while (k < static_cast<GLuint>(range) && !lists.count(first + k)) ++k;
+    if (k == static_cast<GLuint>(range)) break;
+    first += k + 1;
+  }
+  auto empty = std::make_shared<const DisplayList>();
+  for (GLuint k = 0; k < static_cast<GLuint>(range); ++k) lists[first + k] = empty;
+  return first;
+}
+
+void glNewList(Context& c, GLuint list, GLenum mode) {
+  if (list == 0) return c.set_error(GL_INVALID_VALUE);
+  if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) return c.set_error(GL_INVALID_ENUM);
+  if (c.compiling_list != 0) return c.set_error(GL_INVALID_OPERATION);
+  c.compiling_list = list;
+  c.compiling_mode = mode;
+  c.compiling_words.clear();
+  c.compiling_overflowed = false;
+}
+
+void glEndList(Context& c) {
+  if (c.compiling_list == 0) return c.set_error(GL_INVALID_OPERATION);
+  auto list = std::make_shared<DisplayList>();
+  list->words = std::move(c.compiling_words);
+  list->words.shrink_to_fit();
+  {
+    std::lock_guard<std::mutex> lock(c.list_store->mutex);
+    auto& slot = c.list_store->lists[c.compiling_list];
+    if (slot) c.list_store->bytes -= slot->words.size() * sizeof(std::uint32_t);
+    c.list_store->bytes += list->words.size() * sizeof(std::uint32_t);
+    slot = std::move(list);
+  }
+  c.compiling_words = {};
+  c.compiling_list = 0;
+  c.compiling_mode = 0;
+  c.compiling_overflowed = false;
+}
+
+void glCallList(Context& c, GLuint list) {
+  SL_RECORD(Op::kCallList, W(list));
+  call_list(c, list);
+}
+
+void glCallLists(Context& c, GLsizei n, GLenum type, const GLvoid* lists) {
+  if (n < 0) return c.set_error(GL_INVALID_VALUE);
+  std::vector<std::uint32_t> names;
+  if (!read_list_names(n, type, n > 0 ? lists : nullptr, names)) return c.set_error(GL_INVALID_ENUM);
+  if (n == 0 || !lists) return;
+  if (c.recording()) {
+    // The names are stored; the list base is added when the list runs.
+    if (!c.compiling_overflowed) {
+      std::lock_guard<std::mutex> lock(c.list_store->mutex);
+      const std::size_t bytes = (1 + names.size() + c.compiling_words.size()) * sizeof(std::uint32_t);
+      if (names.size() > 0xFFFF || c.list_store->bytes + bytes > kListMemoryCap) {
+        c.compiling_overflowed = true;
+        c.set_error(GL_OUT_OF_MEMORY);
+      } else {
+        c.compiling_words.push_back(static_cast<std::uint32_t>(Op::kCallLists) |
+                                    (static_cast<std::uint32_t>(names.size()) << 16));
+        c.compiling_words.insert(c.compiling_words.end(), names.begin(), names.end());
+      }
+    }
+    if (!c.executing()) return;
+  }
+  for (std::uint32_t name : names) call_list(c, c.list_base + name);
+}
+
+void glDeleteLists(Context& c, GLuint list, GLsizei range) {
+  if (range < 0) return c.set_error(GL_INVALID_VALUE);
+  std::lock_guard<std::mutex> lock(c.list_store->mutex);
+  auto& lists = c.list_store->lists;
+  auto in_range = [&](GLuint name) { return name >= list && std::uint64_t(name - list) < std::uint64_t(range); };
+  if (static_cast<std::size_t>(range) > lists.size()) {
+    // A range wider than the table: walk the table instead of the range.
+    for (auto it = lists.begin(); it != lists.end();) {
+      if (in_range(it->first)) {
+        c.list_store->bytes -= it->second->words.size() * sizeof(std::uint32_t);
+        it = lists.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    return;
+  }
+  for (GLsizei k = 0; k < range; ++k) {
+    const std::uint64_t name = std::uint64_t(list) + static_cast<std::uint64_t>(k);
+    if (name > 0xFFFFFFFFull) break;
+    auto it = lists.find(static_cast<GLuint>(name));
+    if (it == lists.end()) continue;
+    c.list_store->bytes -= it->second->words.size() * sizeof(std::uint32_t);
+    lists.erase(it);
+  }
+}
+
+GLboolean glIsList(Context& c, GLuint list) {
+  std::lock_guard<std::mutex> lock(c.list_store->mutex);
+  return c.list_store->lists.count(list) ? GL_TRUE : GL_FALSE;
+}
+
+void glListBase(Context& c, GLuint base) {
+  SL_RECORD(Op::kListBase, W(base));
+  list_base(c, base);
+}
+
+}  // namespace api
+}  // namespace softlight::gl

@@ -1,0 +1,619 @@
+// glBegin/glEnd, the current vertex attributes and vertex arrays, and primitive
+// assembly: GL's ten primitive modes become the engine's triangle, line and point
+// index lists, ordered so the provoking vertex of GL 2.1 table 2.12 comes last.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "gl/api.hpp"
+#include "gl/commands.hpp"
+
+namespace softlight::gl {
+
+bool is_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }
+
+namespace {
+
+bool same_matrix(const Mat4& a, const Mat4& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Appends a draw of `local` indices (relative to first_vertex), merging it into the
+// previous draw when the two can be one (same primitive, state and transform, and
+// vertices that follow on).
+void add_draw(Context& c, Primitive primitive, std::uint32_t first_vertex, std::uint32_t vertex_count,
+              const std::vector<std::uint32_t>& local, std::uint32_t state) {
+  if (local.empty()) return;
+  const Mat4& mv = c.modelview.top();
+  if (!c.draws.empty()) {
+    PendingDraw& last = c.draws.back();
+    if (last.primitive == primitive && last.state == state && same_matrix(last.eye_from_model, mv) &&
+        last.first_vertex + last.vertex_count == first_vertex &&
+        last.first_index + last.index_count == c.indices.size()) {
+      const std::uint32_t offset = first_vertex - last.first_vertex;
+      for (std::uint32_t i : local) c.indices.push_back(i + offset);
+      last.vertex_count += vertex_count;
+      last.index_count += static_cast<std::uint32_t>(local.size());
+      return;
+    }
+  }
+  PendingDraw d;
+  d.primitive = primitive;
+  d.first_vertex = first_vertex;
+  d.vertex_count = vertex_count;
+  d.first_index = static_cast<std::uint32_t>(c.indices.size());
+  d.index_count = static_cast<std::uint32_t>(local.size());
+  d.state = state;
+  d.eye_from_model = mv;
+  c.indices.insert(c.indices.end(), local.begin(), local.end());
+  c.draws.push_back(d);
+}
+
+// Calls fn(p, k) for every polygon of a polygon-class mode, with its k vertices (local
+// indices) in boundary order and rotated so that the provoking vertex is p[k - 1]
+// (GL 2.1 table 2.12: the last vertex of each triangle and of each quad, the first
+// of a polygon). `seq(i)` is the local index of the i-th vertex of the primitive.
+template <class Seq, class Fn>
+void for_each_polygon(GLenum mode, std::uint32_t n, Seq seq, Fn fn) {
+  std::uint32_t p[4] = {0, 0, 0, 0};
+  switch (mode) {
+    case GL_TRIANGLES:
+      for (std::uint32_t k = 0; k + 3 <= n; k += 3) {
+        p[0] = seq(k), p[1] = seq(k + 1), p[2] = seq(k + 2);
+        fn(p, 3);
+      }
+      break;
+    case GL_TRIANGLE_STRIP:
+      // Every other triangle is (v1, v0, v2) so that all keep the strip's winding.
+      for (std::uint32_t k = 0; k + 3 <= n; ++k) {
+        p[0] = seq(k + (k & 1)), p[1] = seq(k + 1 - (k & 1)), p[2] = seq(k + 2);
+        fn(p, 3);
+      }
+      break;
+    case GL_TRIANGLE_FAN:
+      for (std::uint32_t k = 0; k + 3 <= n; ++k) {
+        p[0] = seq(0), p[1] = seq(k + 1), p[2] = seq(k + 2);
+        fn(p, 3);
+      }
+      break;
+    case GL_QUADS:
+      for (std::uint32_t k = 0; k + 4 <= n; k += 4) {
+        p[0] = seq(k), p[1] = seq(k + 1), p[2] = seq(k + 2), p[3] = seq(k + 3);
+        fn(p, 4);
+      }
+      break;
+    case GL_QUAD_STRIP:
+      // Quad i has boundary v2i, v2i+1, v2i+3, v2i+2 and provoking vertex v2i+3.
+      for (std::uint32_t k = 0; k + 4 <= n; k += 2) {
+        p[0] = seq(k + 2), p[1] = seq(k), p[2] = seq(k + 1), p[3] = seq(k + 3);
+        fn(p, 4);
+      }
+      break;
+    case GL_POLYGON: {
+      if (n < 3) break;
+      std::vector<std::uint32_t> poly(n);
+      for (std::uint32_t i = 1; i < n; ++i) poly[i - 1] = seq(i);
+      poly[n - 1] = seq(0);
+      fn(poly.data(), static_cast<int>(n));
+      break;
+    }
+    default: break;
+  }
+}
+
+// Window-space facing of polygons, for glPolygonMode with GL_LINE or GL_POINT (whose
+// edges and vertices the engine never culls) and for glCullFace(GL_FRONT_AND_BACK).
+// The sign of the area in normalized device coordinates is the sign of GL's
+// window-space area (section 2.14.1, equation 2.6), as the viewport only scales and
+// translates. Polygons with a vertex at or behind the eye plane (w <= 0) have no
+// window area before clipping; they count as front-facing.
+struct Facing {
+  std::vector<Vec2> ndc;
+  std::vector<std::uint8_t> valid;
+  bool ccw_front = true;
+  void prepare(const Context& c, std::uint32_t first, std::uint32_t count) {
+    const Mat4 clip_from_model = c.projection.top() * c.modelview.top();
+    ndc.resize(count);
+    valid.resize(count);
+    for (std::uint32_t i = 0; i < count; ++i) {
+      const Vec4 p = clip_from_model * c.positions[first + i];
+      valid[i] = p.w > 0.0f && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.w);
+      ndc[i] = valid[i] ? Vec2{p.x / p.w, p.y / p.w} : Vec2{};
+    }
+    ccw_front = c.front_face == GL_CCW;
+  }
+  bool front(const std::uint32_t* p, int k) const {
+    double area = 0;
+    for (int i = 0; i < k; ++i) {
+      if (!valid[p[i]]) return true;
+      const Vec2 a = ndc[p[i]], b = ndc[p[(i + 1) % k]];
+      area += double(a.x) * b.y - double(b.x) * a.y;
+    }
+    return (area > 0) == ccw_front;
+  }
+};
+
+// Turns the primitives of `mode` over the `n` vertices seq(0..n-1) (local to the
+// vertices [first, first + count) of the arena) into draws.
+template <class Seq>
+void assemble(Context& c, GLenum mode, std::uint32_t first, std::uint32_t count, std::uint32_t n, Seq seq) {
+  std::vector<std::uint32_t> tris, lines, points;
+  switch (mode) {
+    case GL_POINTS:
+      for (std::uint32_t i = 0; i < n; ++i) points.push_back(seq(i));
+      break;
+    case GL_LINES:
+      for (std::uint32_t i = 0; i + 2 <= n; i += 2) lines.insert(lines.end(), {seq(i), seq(i + 1)});
+      break;
+    case GL_LINE_STRIP:
+    case GL_LINE_LOOP:
+      // Segment i joins vertices i and i + 1 and is provoked by i + 1; the loop's
+      // closing segment runs from the last vertex to the first, provoked by the first.
+      for (std::uint32_t i = 0; i + 1 < n; ++i) lines.insert(lines.end(), {seq(i), seq(i + 1)});
+      if (mode == GL_LINE_LOOP && n >= 2) lines.insert(lines.end(), {seq(n - 1), seq(0)});
+      break;
+    default: {
+      const bool fill_only = c.polygon_mode[0] == GL_FILL && c.polygon_mode[1] == GL_FILL;
+      const bool cull_all = c.cull_face && c.cull_face_mode == GL_FRONT_AND_BACK;
+      if (fill_only && cull_all) return;
+      // Fans whose triangles all end with the provoking vertex. Independent quads are
+      // split along the diagonal from vertex 0 to 2 when they are not flat shaded, as
+      // Mesa splits them, so Gouraud colours interpolate over the same triangles;
+      // flat shading needs the provoking vertex in both halves (diagonal 1 to 3).
+      const bool quads_02 = mode == GL_QUADS && c.shade_model != GL_FLAT;
+      auto fill = [&](const std::uint32_t* p, int k) {
+        if (quads_02) {
+          tris.insert(tris.end(), {p[0], p[1], p[2], p[0], p[2], p[3]});
+          return;
+        }
+        for (int i = 0; i + 2 < k; ++i) tris.insert(tris.end(), {p[i], p[i + 1], p[k - 1]});
+      };
+      if (fill_only) {
+        for_each_polygon(mode, n, seq, fill);
+        break;
+      }
+      Facing facing;
+      facing.prepare(c, first, count);
+      for_each_polygon(mode, n, seq, [&](const std::uint32_t* p, int k) {
+        const bool front = facing.front(p, k);
+        if (c.cull_face && (cull_all || (c.cull_face_mode == GL_BACK) != front)) return;
+        switch (c.polygon_mode[front ? 0 : 1]) {
+          case GL_FILL: fill(p, k); break;
+          case GL_LINE:
+            for (int i = 0; i < k; ++i) lines.insert(lines.end(), {p[i], p[(i + 1) % k]});
+            break;
+          default:
+            for (int i = 0; i < k; ++i) points.push_back(p[i]);
+            break;
+        }
+      });
+      break;
+    }
+  }
+  if (tris.empty() && lines.empty() && points.empty()) return;
+  const std::uint32_t state = c.draw_state_index();
+  add_draw(c, Primitive::kTriangles, first, count, tris, state);
+  add_draw(c, Primitive::kLines, first, count, lines, state);
+  add_draw(c, Primitive::kPoints, first, count, points, state);
+}
+
+void push_vertex(Context& c, const Vec4& p, const Vec3& n, const Vec4& col, const Vec4& t) {
+  c.positions.push_back(p);
+  c.normals.push_back(n);
+  c.colors.push_back(col);
+  c.texcoords.push_back({t.x, t.y});
+}
+
+void drop_vertices(Context& c, std::size_t keep) {
+  c.positions.resize(keep);
+  c.normals.resize(keep);
+  c.colors.resize(keep);
+  c.texcoords.resize(keep);
+}
+
+void maybe_flush(Context& c) {
+  if (c.positions.size() >= kFlushVertexCount) c.flush();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------
+// glBegin / glEnd and the current attributes.
+
+void begin(Context& c, GLenum mode) {
+  if (c.in_begin_end) return c.set_error(GL_INVALID_OPERATION);
+  if (!is_primitive_mode(mode)) return c.set_error(GL_INVALID_ENUM);
+  c.in_begin_end = true;
+  c.begin_mode = mode;
+  c.begin_first = static_cast<std::uint32_t>(c.positions.size());
+}
+
+void end(Context& c) {
+  if (!c.in_begin_end) return c.set_error(GL_INVALID_OPERATION);
+  c.in_begin_end = false;
+  const std::uint32_t first = c.begin_first;
+  const std::uint32_t count = static_cast<std::uint32_t>(c.positions.size()) - first;
+  const std::size_t indices_before = c.indices.size();
+  assemble(c, c.begin_mode, first, count, count, [](std::uint32_t i) { return i; });
+  // Vertices of incomplete or culled primitives are not kept.
+  if (c.indices.size() == indices_before) drop_vertices(c, first);
+  maybe_flush(c);
+}
+
+void vertex(Context& c, Vec4 p) {
+  // A vertex outside glBegin/glEnd has no effect (GL 2.1 section 2.6.3).
+  if (!c.in_begin_end) return;
+  push_vertex(c, p, c.normal, c.color, c.texcoord);
+}
+
+void set_normal(Context& c, Vec3 n) { c.normal = n; }
+
+void set_color(Context& c, Vec4 col) {
+  c.color = col;
+  if (c.color_material) c.apply_color_material();
+}
+
+void set_texcoord(Context& c, Vec4 t) { c.texcoord = t; }
+
+// ---------------------------------------------------------------------------------------
+// Vertex arrays.
+
+namespace {
+
+template <class T>
+float read_as(const unsigned char* p, bool normalize_ints) {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  if constexpr (std::is_integral_v<T>) {
+    if (normalize_ints) return normalized(v);
+  }
+  return static_cast<float>(v);
+}
+
+int type_size(GLenum type) {
+  switch (type) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
+    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: return 4;
+    case GL_DOUBLE: return 8;
+    default: return 0;
+  }
+}
+
+// Reads `a.size` components of element i into out (which holds the defaults).
+void fetch(const ArrayState& a, GLint i, bool normalize_ints, float* out) {
+  const int comp = type_size(a.type);
+  const std::ptrdiff_t stride = a.stride ? a.stride : comp * a.size;
+  const unsigned char* p = static_cast<const unsigned char*>(a.pointer) + stride * static_cast<std::ptrdiff_t>(i);
+  for (int k = 0; k < a.size; ++k, p += comp) {
+    switch (a.type) {
+      case GL_BYTE: out[k] = read_as<GLbyte>(p, normalize_ints); break;
+      case GL_UNSIGNED_BYTE: out[k] = read_as<GLubyte>(p, normalize_ints); break;
+      case GL_SHORT: out[k] = read_as<GLshort>(p, normalize_ints); break;
+      case GL_UNSIGNED_SHORT: out[k] = read_as<GLushort>(p, normalize_ints); break;
+      case GL_INT: out[k] = read_as<GLint>(p, normalize_ints); break;
+      case GL_UNSIGNED_INT: out[k] = read_as<GLuint>(p, normalize_ints); break;
+      case GL_FLOAT: out[k] = read_as<GLfloat>(p, false); break;
+      case GL_DOUBLE: out[k] = read_as<GLdouble>(p, false); break;
+      default: break;
+    }
+  }
+}
+
+struct Element {
+  Vec4 position{0, 0, 0, 1};
+  Vec3 normal;
+  Vec4 color;
+  Vec4 texcoord;
+};
+
+// The attributes of array element i: from the enabled arrays, else the current values
+// (GL 2.1 section 2.8, ArrayElement).
+Element element(const Context& c, GLint i) {
+  Element e;
+  e.normal = c.normal;
+  e.color = c.color;
+  e.texcoord = c.texcoord;
+  if (c.vertex_array.enabled && c.vertex_array.pointer) {
+    float v[4] = {0, 0, 0, 1};
+    fetch(c.vertex_array, i, false, v);
+    e.position = {v[0], v[1], v[2], v[3]};
+  }
+  if (c.normal_array.enabled && c.normal_array.pointer) {
+    float v[3] = {0, 0, 0};
+    fetch(c.normal_array, i, true, v);
+    e.normal = {v[0], v[1], v[2]};
+  }
+  if (c.color_array.enabled && c.color_array.pointer) {
+    float v[4] = {0, 0, 0, 1};
+    fetch(c.color_array, i, true, v);
+    e.color = {v[0], v[1], v[2], v[3]};
+  }
+  if (c.texcoord_array.enabled && c.texcoord_array.pointer) {
+    float v[4] = {0, 0, 0, 1};
+    fetch(c.texcoord_array, i, false, v);
+    e.texcoord = {v[0], v[1], v[2], v[3]};
+  }
+  return e;
+}
+
+bool have_vertices(const Context& c) { return c.vertex_array.enabled && c.vertex_array.pointer; }
+
+// Compiling glArrayElement, glDrawArrays or glDrawElements into a display list
+// records the vertices they select (GL 2.1 section 5.4).
+void record_element(Context& c, GLint i) {
+  const Element e = element(c, i);
+  if (c.normal_array.enabled) record(c, Op::kNormal, {W(e.normal.x), W(e.normal.y), W(e.normal.z)});
+  if (c.color_array.enabled)
+    record(c, Op::kColor, {W(e.color.x), W(e.color.y), W(e.color.z), W(e.color.w)});
+  if (c.texcoord_array.enabled)
+    record(c, Op::kTexCoord, {W(e.texcoord.x), W(e.texcoord.y), W(e.texcoord.z), W(e.texcoord.w)});
+  if (have_vertices(c))
+    record(c, Op::kVertex, {W(e.position.x), W(e.position.y), W(e.position.z), W(e.position.w)});
+}
+
+void array_element(Context& c, GLint i) {
+  const Element e = element(c, i);
+  if (c.normal_array.enabled) set_normal(c, e.normal);
+  if (c.color_array.enabled) set_color(c, e.color);
+  if (c.texcoord_array.enabled) set_texcoord(c, e.texcoord);
+  if (have_vertices(c)) vertex(c, e.position);
+}
+
+std::uint32_t read_index(const void* indices, GLenum type, GLsizei k) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE: return static_cast<const GLubyte*>(indices)[k];
+    case GL_UNSIGNED_SHORT: {
+      GLushort v;
+      std::memcpy(&v, static_cast<const unsigned char*>(indices) + 2 * std::size_t(k), 2);
+      return v;
+    }
+    default: {
+      GLuint v;
+      std::memcpy(&v, static_cast<const unsigned char*>(indices) + 4 * std::size_t(k), 4);
+      return v;
+    }
+  }
+}
+
+}  // namespace
+
+namespace api {
+
+// ---- glBegin / glEnd
+void glBegin(Context& c, GLenum mode) {
+  SL_RECORD(Op::kBegin, W(mode));
+  begin(c, mode);
+}
+void glEnd(Context& c) {
+  SL_RECORD(Op::kEnd);
+  end(c);
+}
+
+// ---- vertices, normals, colours and texture coordinates in all their forms
+namespace {
+inline void cmd_vertex(Context& c, float x, float y, float z, float w) {
+  SL_RECORD(Op::kVertex, W(x), W(y), W(z), W(w));
+  if (!c.in_begin_end) return;
+  push_vertex(c, {x, y, z, w}, c.normal, c.color, c.texcoord);
+}
+inline void cmd_normal(Context& c, float x, float y, float z) {
+  SL_RECORD(Op::kNormal, W(x), W(y), W(z));
+  c.normal = {x, y, z};
+}
+inline void cmd_color(Context& c, float r, float g, float b, float a) {
+  SL_RECORD(Op::kColor, W(r), W(g), W(b), W(a));
+  set_color(c, {r, g, b, a});
+}
+inline void cmd_texcoord(Context& c, float s, float t, float r, float q) {
+  SL_RECORD(Op::kTexCoord, W(s), W(t), W(r), W(q));
+  c.texcoord = {s, t, r, q};
+}
+template <class T>
+float f(T v) {
+  return static_cast<float>(v);
+}
+template <class T>
+float n(T v) {
+  return normalized(v);
+}
+}  // namespace
+
+#define SL_VERTEX_FORMS(suffix, T)                                                                   \
+  void glVertex2##suffix(Context& c, T x, T y) { cmd_vertex(c, f(x), f(y), 0, 1); }                   \
+  void glVertex3##suffix(Context& c, T x, T y, T z) { cmd_vertex(c, f(x), f(y), f(z), 1); }            \
+  void glVertex4##suffix(Context& c, T x, T y, T z, T w) { cmd_vertex(c, f(x), f(y), f(z), f(w)); }    \
+  void glVertex2##suffix##v(Context& c, const T* v) {                                                 \
+    if (v) cmd_vertex(c, f(v[0]), f(v[1]), 0, 1);                                                     \
+  }                                                                                                   \
+  void glVertex3##suffix##v(Context& c, const T* v) {                                                 \
+    if (v) cmd_vertex(c, f(v[0]), f(v[1]), f(v[2]), 1);                                               \
+  }                                                                                                   \
+  void glVertex4##suffix##v(Context& c, const T* v) {                                                 \
+    if (v) cmd_vertex(c, f(v[0]), f(v[1]), f(v[2]), f(v[3]));                                         \
+  }
+SL_VERTEX_FORMS(s, GLshort)
+SL_VERTEX_FORMS(i, GLint)
+SL_VERTEX_FORMS(f, GLfloat)
+SL_VERTEX_FORMS(d, GLdouble)
+
+// Integer normals are signed normalized (GL 2.1 table 2.9).
+#define SL_NORMAL_FORMS(suffix, T)                                                                   \
+  void glNormal3##suffix(Context& c, T x, T y, T z) { cmd_normal(c, n(x), n(y), n(z)); }               \
+  void glNormal3##suffix##v(Context& c, const T* v) {                                                 \
+    if (v) cmd_normal(c, n(v[0]), n(v[1]), n(v[2]));                                                  \
+  }
+SL_NORMAL_FORMS(b, GLbyte)
+SL_NORMAL_FORMS(s, GLshort)
+SL_NORMAL_FORMS(i, GLint)
+SL_NORMAL_FORMS(f, GLfloat)
+SL_NORMAL_FORMS(d, GLdouble)
+
+#define SL_COLOR_FORMS(suffix, T)                                                                    \
+  void glColor3##suffix(Context& c, T r, T g, T b) { cmd_color(c, n(r), n(g), n(b), 1); }              \
+  void glColor4##suffix(Context& c, T r, T g, T b, T a) { cmd_color(c, n(r), n(g), n(b), n(a)); }      \
+  void glColor3##suffix##v(Context& c, const T* v) {                                                  \
+    if (v) cmd_color(c, n(v[0]), n(v[1]), n(v[2]), 1);                                                \
+  }                                                                                                   \
+  void glColor4##suffix##v(Context& c, const T* v) {                                                  \
+    if (v) cmd_color(c, n(v[0]), n(v[1]), n(v[2]), n(v[3]));                                          \
+  }
+SL_COLOR_FORMS(b, GLbyte)
+SL_COLOR_FORMS(s, GLshort)
+SL_COLOR_FORMS(i, GLint)
+SL_COLOR_FORMS(f, GLfloat)
+SL_COLOR_FORMS(d, GLdouble)
+SL_COLOR_FORMS(ub, GLubyte)
+SL_COLOR_FORMS(us, GLushort)
+SL_COLOR_FORMS(ui, GLuint)
+
+#define SL_TEXCOORD_FORMS(suffix, T)                                                                 \
+  void glTexCoord1##suffix(Context& c, T s) { cmd_texcoord(c, f(s), 0, 0, 1); }                        \
+  void glTexCoord2##suffix(Context& c, T s, T t) { cmd_texcoord(c, f(s), f(t), 0, 1); }                \
+  void glTexCoord3##suffix(Context& c, T s, T t, T r) { cmd_texcoord(c, f(s), f(t), f(r), 1); }        \
+  void glTexCoord4##suffix(Context& c, T s, T t, T r, T q) { cmd_texcoord(c, f(s), f(t), f(r), f(q)); } \
+  void glTexCoord1##suffix##v(Context& c, const T* v) {                                               \
+    if (v) cmd_texcoord(c, f(v[0]), 0, 0, 1);                                                         \
+  }                                                                                                   \
+  void glTexCoord2##suffix##v(Context& c, const T* v) {                                               \
+    if (v) cmd_texcoord(c, f(v[0]), f(v[1]), 0, 1);                                                   \
+  }                                                                                                   \
+  void glTexCoord3##suffix##v(Context& c, const T* v) {                                               \
+    if (v) cmd_texcoord(c, f(v[0]), f(v[1]), f(v[2]), 1);                                             \
+  }                                                                                                   \
+  void glTexCoord4##suffix##v(Context& c, const T* v) {                                               \
+    if (v) cmd_texcoord(c, f(v[0]), f(v[1]), f(v[2]), f(v[3]));                                       \
+  }
+SL_TEXCOORD_FORMS(s, GLshort)
+SL_TEXCOORD_FORMS(i, GLint)
+SL_TEXCOORD_FORMS(f, GLfloat)
+SL_TEXCOORD_FORMS(d, GLdouble)
+
+// ---- vertex arrays
+namespace {
+ArrayState* client_array(Context& c, GLenum array) {
+  switch (array) {
+    case GL_VERTEX_ARRAY: return &c.vertex_array;
+    case GL_NORMAL_ARRAY: return &c.normal_array;
+    case GL_COLOR_ARRAY: return &c.color_array;
+    case GL_TEXTURE_COORD_ARRAY: return &c.texcoord_array;
+    default: return nullptr;
+  }
+}
+}  // namespace
+
+void glEnableClientState(Context& c, GLenum array) {
+  ArrayState* a = client_array(c, array);
+  if (!a) return c.set_error(GL_INVALID_ENUM);
+  a->enabled = true;
+}
+void glDisableClientState(Context& c, GLenum array) {
+  ArrayState* a = client_array(c, array);
+  if (!a) return c.set_error(GL_INVALID_ENUM);
+  a->enabled = false;
+}
+
+namespace {
+void set_pointer(Context& c, ArrayState& a, GLint size, GLenum type, GLsizei stride, const GLvoid* pointer,
+                 bool size_ok, bool type_ok) {
+  // The glVertexPointer family's reference pages: a bad size or negative stride is
+  // GL_INVALID_VALUE, a bad type GL_INVALID_ENUM.
+  if (!size_ok || stride < 0) return c.set_error(GL_INVALID_VALUE);
+  if (!type_ok) return c.set_error(GL_INVALID_ENUM);
+  a.size = size;
+  a.type = type;
+  a.stride = stride;
+  a.pointer = pointer;
+}
+}  // namespace
+
+void glVertexPointer(Context& c, GLint size, GLenum type, GLsizei stride, const GLvoid* pointer) {
+  set_pointer(c, c.vertex_array, size, type, stride, pointer, size >= 2 && size <= 4,
+              type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE);
+}
+void glNormalPointer(Context& c, GLenum type, GLsizei stride, const GLvoid* pointer) {
+  set_pointer(c, c.normal_array, 3, type, stride, pointer, true,
+              type == GL_BYTE || type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE);
+}
+void glColorPointer(Context& c, GLint size, GLenum type, GLsizei stride, const GLvoid* pointer) {
+  set_pointer(c, c.color_array, size, type, stride, pointer, size == 3 || size == 4, type_size(type) > 0);
+}
+void glTexCoordPointer(Context& c, GLint size, GLenum type, GLsizei stride, const GLvoid* pointer) {
+  set_pointer(c, c.texcoord_array, size, type, stride, pointer, size >= 1 && size <= 4,
+              type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE);
+}
+
+void glArrayElement(Context& c, GLint i) {
+  if (c.recording()) {
+    record_element(c, i);
+    if (!c.executing()) return;
+  }
+  array_element(c, i);
+}
+
+namespace {
+// Draws elements seq(0..count-1) of the arrays as primitives of `mode`.
+template <class Seq>
+void draw_elements(Context& c, GLenum mode, GLsizei count, Seq seq) {
+  if (c.recording()) {
+    record(c, Op::kBegin, {W(mode)});
+    for (GLsizei k = 0; k < count; ++k) record_element(c, static_cast<GLint>(seq(k)));
+    record(c, Op::kEnd, {});
+    if (!c.executing()) return;
+  }
+  if (!have_vertices(c) || count == 0) return;
+  const std::uint32_t first = static_cast<std::uint32_t>(c.positions.size());
+  for (GLsizei k = 0; k < count; ++k) {
+    const Element e = element(c, static_cast<GLint>(seq(k)));
+    push_vertex(c, e.position, e.normal, e.color, e.texcoord);
+  }
+  const std::size_t indices_before = c.indices.size();
+  const auto n = static_cast<std::uint32_t>(count);
+  assemble(c, mode, first, n, n, [](std::uint32_t i) { return i; });
+  if (c.indices.size() == indices_before) drop_vertices(c, first);
+  maybe_flush(c);
+}
+}  // namespace
+
+void glDrawArrays(Context& c, GLenum mode, GLint first, GLsizei count) {
+  if (!is_primitive_mode(mode)) return c.set_error(GL_INVALID_ENUM);
+  if (count < 0 || first < 0) return c.set_error(GL_INVALID_VALUE);
+  draw_elements(c, mode, count, [first](GLsizei k) { return static_cast<std::uint32_t>(first + k); });
+}
+
+void glDrawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
+  if (!is_primitive_mode(mode)) return c.set_error(GL_INVALID_ENUM);
+  if (count < 0) return c.set_error(GL_INVALID_VALUE);
+  if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
+    return c.set_error(GL_INVALID_ENUM);
+  if (!indices || count == 0) return;
+  if (c.recording() || !have_vertices(c)) {
+    draw_elements(c, mode, count, [&](GLsizei k) { return read_index(indices, type, k); });
+    return;
+  }
+  // Convert each referenced vertex once: elements [lo, hi] of the arrays become the
+  // draw's vertices, and the indices are rebased. A sparse index range (few indices
+  // spread over a huge range) converts per index instead.
+  std::uint32_t lo = 0xFFFFFFFFu, hi = 0;
+  for (GLsizei k = 0; k < count; ++k) {
+    const std::uint32_t i = read_index(indices, type, k);
+    lo = std::min(lo, i);
+    hi = std::max(hi, i);
+  }
+  const std::uint64_t range = std::uint64_t(hi) - lo + 1;
+  if (range > 4 * std::uint64_t(count) + 65536 || range > 0x7FFFFFFFu) {
+    draw_elements(c, mode, count, [&](GLsizei k) { return read_index(indices, type, k); });
+    return;
+  }
+  const std::uint32_t first = static_cast<std::uint32_t>(c.positions.size());
+  for (std::uint64_t i = lo; i <= hi; ++i) {
+    const Element e = element(c, static_cast<GLint>(i));
+    push_vertex(c, e.position, e.normal, e.color, e.texcoord);
+  }
+  const std::size_t indices_before = c.indices.size();
+  assemble(c, mode, first, static_cast<std::uint32_t>(range), static_cast<std::uint32_t>(count),
+           [&](std::uint32_t k) { return read_index(indices, type, static_cast<GLsizei>(k)) - lo; });
+  if (c.indices.size() == indices_before) drop_vertices(c, first);
+  maybe_flush(c);
+}
+
+}  // namespace api
+}  // namespace softlight::gl
