@@ -1,4 +1,6 @@
 // Branch-free x^a for the specular exponent, written so that loops over it vectorize.
+// The functions are static and always inlined: each instruction-set variant of the
+// kernel must get its own vectorized copy, never a shared out-of-line one.
 #pragma once
 
 #include <bit>
@@ -9,7 +11,7 @@ namespace softlight::detail {
 // log2(x) for x > 0 (subnormals included, by scaling them up by 2^64 first);
 // returns -1e30 for x <= 0, so that a * log2(x) is -0 for a = 0 (x^0 = 1) and hugely
 // negative for a > 0 (0^a = 0).
-inline float fast_log2(float x) {
+[[gnu::always_inline]] static inline float fast_log2(float x) {
   const bool subnormal = x < 1.17549435e-38f;
   const float xs = subnormal ? x * 18446744073709551616.0f : x;
   std::int32_t bits = std::bit_cast<std::int32_t>(xs);
@@ -30,7 +32,7 @@ inline float fast_log2(float x) {
 
 // 2^y; 0 for y < -126, and y is expected <= 1 (the specular base never exceeds 1
 // by more than rounding).
-inline float fast_exp2(float y) {
+[[gnu::always_inline]] static inline float fast_exp2(float y) {
   float yc = y < -126.0f ? -126.0f : (y > 1.0f ? 1.0f : y);
   // n = round(yc), taken from a positive number so that truncation is floor.
   std::int32_t n = static_cast<std::int32_t>(yc + 128.5f) - 128;  // [-126, 1]
@@ -43,6 +45,6 @@ inline float fast_exp2(float y) {
   return y < -126.0f ? 0.0f : p * scale;
 }
 
-inline float fast_pow(float x, float a) { return fast_exp2(a * fast_log2(x)); }
+[[gnu::always_inline]] static inline float fast_pow(float x, float a) { return fast_exp2(a * fast_log2(x)); }
 
 }  // namespace softlight::detail

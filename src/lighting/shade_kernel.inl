@@ -98,7 +98,7 @@ void accumulate_light(const EyeLight& light, float shininess, float diffuse_floo
     float vx, vy, vz;
     if constexpr (kLocalViewer) {
       float inv_v = 1.0f / std::sqrt(px[i] * px[i] + py[i] * py[i] + pz[i] * pz[i]);
-      inv_v = std::isfinite(inv_v) ? inv_v : 0.0f;
+      inv_v = inv_v < 3.0e38f ? inv_v : 0.0f;  // 0 at the eye (and for NaN)
       vx = -px[i] * inv_v;
       vy = -py[i] * inv_v;
       vz = -pz[i] * inv_v;
@@ -115,7 +115,7 @@ void accumulate_light(const EyeLight& light, float shininess, float diffuse_floo
         hy = tly + vy;
         hz = tlz + vz;
         float inv_h = 1.0f / std::sqrt(hx * hx + hy * hy + hz * hz);
-        inv_h = std::isfinite(inv_h) ? inv_h : 0.0f;
+        inv_h = inv_h < 3.0e38f ? inv_h : 0.0f;  // L = -V: no half vector
         hx *= inv_h;
         hy *= inv_h;
         hz *= inv_h;

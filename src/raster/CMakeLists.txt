@@ -1,1 +1,2 @@
 target_sources(softlight PRIVATE pipeline.cpp)
+softlight_isa_variants(softlight_tile tile_isa.cpp)

@@ -1,5 +1,7 @@
 #include "raster/pipeline.hpp"
 
+#include "raster/pipeline_internal.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -12,24 +14,9 @@
 
 namespace softlight {
 
+using namespace raster;
+
 namespace {
-
-// ---------------------------------------------------------------------------------------
-// Vertex stage output. Plain floats so clipping can interpolate it as an array.
-
-struct VertexOut {
-  float clip[4];
-  float eye[3];        // eye-space position (divided by w)
-  float normal[3];     // eye-space normal (normalized if the state asks)
-  float color[4];      // the vertex colour as given (unlit drawing, colour material)
-  float lit[4];        // Gouraud / provoking-vertex: front colour, clamped (primary)
-  float lit_spec[3];   // front secondary colour (separate specular), clamped
-  float back_lit[4];   // the same for back faces under two-sided lighting
-  float back_lit_spec[3];
-  float uv[2];
-};
-constexpr int kVertexFloats = sizeof(VertexOut) / sizeof(float);
-static_assert(sizeof(VertexOut) == kVertexFloats * sizeof(float));
 
 VertexOut lerp(const VertexOut& a, const VertexOut& b, float t) {
   VertexOut r;
@@ -42,93 +29,58 @@ VertexOut lerp(const VertexOut& a, const VertexOut& b, float t) {
 
 inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
 
-// Structure-of-arrays scratch space for one call of the lighting kernel.
-struct ShadeScratch {
-  static constexpr int kCapacity = 256;
-  float px[kCapacity], py[kCapacity], pz[kCapacity];
-  float nx[kCapacity], ny[kCapacity], nz[kCapacity];
-  float col[4][kCapacity];
-  float amb[3][kCapacity], dif[3][kCapacity], spe[3][kCapacity], alpha[kCapacity];
+ShadePoints points_of(const ShadeScratch& k, int count) {
+  ShadePoints p;
+  p.px = k.px;
+  p.py = k.py;
+  p.pz = k.pz;
+  p.nx = k.nx;
+  p.ny = k.ny;
+  p.nz = k.nz;
+  for (int c = 0; c < 4; ++c) p.color[c] = k.col[c];
+  p.count = count;
+  return p;
+}
 
-  ShadePoints points(int count) const {
-    ShadePoints p;
-    p.px = px;
-    p.py = py;
-    p.pz = pz;
-    p.nx = nx;
-    p.ny = ny;
-    p.nz = nz;
-    for (int c = 0; c < 4; ++c) p.color[c] = col[c];
-    p.count = count;
-    return p;
+ShadeTerms terms_of(ShadeScratch& k) {
+  ShadeTerms t;
+  for (int c = 0; c < 3; ++c) {
+    t.ambient[c] = k.amb[c];
+    t.diffuse[c] = k.dif[c];
+    t.specular[c] = k.spe[c];
   }
-  ShadeTerms terms() {
-    ShadeTerms t;
-    for (int c = 0; c < 3; ++c) {
-      t.ambient[c] = amb[c];
-      t.diffuse[c] = dif[c];
-      t.specular[c] = spe[c];
-    }
-    t.alpha = alpha;
-    return t;
-  }
-  // The shaded colour of point i: primary and secondary combined as GL does. Without
-  // separate specular all terms are summed, then clamped; with it the primary colour is
-  // clamped first (texturing goes there) and the specular added after.
-  // Debug outputs (RenderOutput) take one term instead, alpha 1.
-  void combined(int i, bool separate_specular, RenderOutput output, float* rgba) const {
-    if (const float* const* term = single_term(output)) {
-      for (int c = 0; c < 3; ++c) rgba[c] = clamp01(term[c][i]);
-      rgba[3] = 1.0f;
-      return;
-    }
-    for (int c = 0; c < 3; ++c) {
-      float primary = amb[c][i] + dif[c][i];
-      rgba[c] = separate_specular ? clamp01(clamp01(primary) + spe[c][i])
-                                  : clamp01(primary + spe[c][i]);
-    }
-    rgba[3] = clamp01(alpha[i]);
-  }
-  // Per-vertex colours, clamped as GL clamps lit vertex colours before interpolation.
-  void vertex_colors(int i, bool separate_specular, RenderOutput output, float* primary,
-                     float* secondary) const {
-    if (const float* const* term = single_term(output)) {
-      for (int c = 0; c < 3; ++c) {
-        primary[c] = clamp01(term[c][i]);
-        secondary[c] = 0.0f;
-      }
-      primary[3] = 1.0f;
-      return;
-    }
-    for (int c = 0; c < 3; ++c) {
-      float p = amb[c][i] + dif[c][i];
-      if (separate_specular) {
-        primary[c] = clamp01(p);
-        secondary[c] = clamp01(spe[c][i]);
-      } else {
-        primary[c] = clamp01(p + spe[c][i]);
-        secondary[c] = 0.0f;
-      }
-    }
-    primary[3] = clamp01(alpha[i]);
-  }
-  // The term a debug output shows, or null for the shaded colour.
-  const float* const* single_term(RenderOutput output) const {
-    switch (output) {
-      case RenderOutput::kAmbient: return term_ptrs(amb);
-      case RenderOutput::kDiffuse: return term_ptrs(dif);
-      case RenderOutput::kSpecular: return term_ptrs(spe);
-      default: return nullptr;
-    }
-  }
+  t.alpha = k.alpha;
+  return t;
+}
 
- private:
-  mutable const float* ptrs_[3];
-  const float* const* term_ptrs(const float (&t)[3][kCapacity]) const {
-    for (int c = 0; c < 3; ++c) ptrs_[c] = t[c];
-    return ptrs_;
+// Per-vertex (and per-face) colours, clamped as GL clamps lit vertex colours before
+// interpolation; with separate specular the secondary colour is kept apart. Debug
+// outputs keep one term, alpha 1.
+void vertex_colors(const ShadeScratch& k, int i, bool separate_specular, RenderOutput output, float* primary,
+                   float* secondary) {
+  const float(*term)[ShadeScratch::kCapacity] = output == RenderOutput::kAmbient
+                                                    ? k.amb
+                                                    : (output == RenderOutput::kDiffuse ? k.dif : k.spe);
+  if (output == RenderOutput::kAmbient || output == RenderOutput::kDiffuse || output == RenderOutput::kSpecular) {
+    for (int c = 0; c < 3; ++c) {
+      primary[c] = clamp01(term[c][i]);
+      secondary[c] = 0.0f;
+    }
+    primary[3] = 1.0f;
+    return;
   }
-};
+  for (int c = 0; c < 3; ++c) {
+    float p = k.amb[c][i] + k.dif[c][i];
+    if (separate_specular) {
+      primary[c] = clamp01(p);
+      secondary[c] = clamp01(k.spe[c][i]);
+    } else {
+      primary[c] = clamp01(p + k.spe[c][i]);
+      secondary[c] = 0.0f;
+    }
+  }
+  primary[3] = clamp01(k.alpha[i]);
+}
 
 int vertices_per(Primitive p) { return p == Primitive::kTriangles ? 3 : (p == Primitive::kLines ? 2 : 1); }
 
@@ -159,13 +111,13 @@ void light_vertices(const DrawState& s, RenderOutput output, VertexOut* out, int
         k.nz[i] = sign * v.normal[2];
         for (int c = 0; c < 4; ++c) k.col[c][i] = v.color[c];
       }
-      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), k.points(n), k.terms());
+      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), points_of(k, n), terms_of(k));
       for (int i = 0; i < n; ++i) {
         VertexOut& v = out[base + i];
         if (side == 0)
-          k.vertex_colors(i, s.separate_specular, output, v.lit, v.lit_spec);
+          vertex_colors(k, i, s.separate_specular, output, v.lit, v.lit_spec);
         else
-          k.vertex_colors(i, s.separate_specular, output, v.back_lit, v.back_lit_spec);
+          vertex_colors(k, i, s.separate_specular, output, v.back_lit, v.back_lit_spec);
       }
     }
   }
@@ -248,17 +200,6 @@ unsigned outcode(const ClipPlanes& planes, const float* clip) {
 // ---------------------------------------------------------------------------------------
 // Triangle setup and binning.
 
-struct Record {
-  std::int32_t x[3], y[3];  // raster space (y down), fixed point, area > 0 in this order
-  float z[3];               // window depth
-  float inv_w[3];           // 1 / clip w
-  const VertexOut* v[3];
-  float flat[4];            // flat shading: the face's colour (front or back as it faces)
-  float flat_spec[3];
-  std::int32_t min_x, min_y, max_x, max_y;  // pixels whose centres may be covered
-  bool back;
-};
-
 struct Chunk {
   std::uint32_t draw = 0;
   int first = 0, count = 0;  // triangles of the draw
@@ -287,9 +228,6 @@ struct SetupContext {
 struct FlatColors {
   float front[4], front_spec[3], back[4], back_spec[3];
 };
-
-constexpr std::int64_t kOne = 1 << kSubpixelBits;
-constexpr std::int64_t kHalf = kOne / 2;
 
 std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   std::int64_t q = a / b;
@@ -446,13 +384,13 @@ void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, cons
         k.nz[i] = normal.z;
         for (int c = 0; c < 4; ++c) k.col[c][i] = (v0.color[c] + v1.color[c] + v2.color[c]) * (1.0f / 3.0f);
       }
-      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), k.points(n), k.terms());
+      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), points_of(k, n), terms_of(k));
       for (int i = 0; i < n; ++i) {
         FlatColors& f = out[base + i];
         if (side == 0)
-          k.vertex_colors(i, s.separate_specular, output, f.front, f.front_spec);
+          vertex_colors(k, i, s.separate_specular, output, f.front, f.front_spec);
         else
-          k.vertex_colors(i, s.separate_specular, output, f.back, f.back_spec);
+          vertex_colors(k, i, s.separate_specular, output, f.back, f.back_spec);
       }
     }
   }
@@ -546,57 +484,6 @@ void bin_chunk(const SetupContext& ctx, Chunk& chunk) {
   }
 }
 
-bool depth_passes(DepthTest func, float z, float stored) {
-  switch (func) {
-    case DepthTest::kNever: return false;
-    case DepthTest::kLess: return z < stored;
-    case DepthTest::kEqual: return z == stored;
-    case DepthTest::kLessEqual: return z <= stored;
-    case DepthTest::kGreater: return z > stored;
-    case DepthTest::kNotEqual: return z != stored;
-    case DepthTest::kGreaterEqual: return z >= stored;
-    case DepthTest::kAlways: return true;
-  }
-  return false;
-}
-
-// Edge (a -> b) is a top edge (horizontal, above the interior) or a left edge; in
-// raster space with positive area, that is dy < 0, or dy == 0 and dx > 0.
-inline bool top_left(std::int64_t dx, std::int64_t dy) { return dy < 0 || (dy == 0 && dx > 0); }
-
-struct EdgeSetup {
-  // E_k(x, y) = a_k * x + b_k * y + c_k for edge k (vertices k+1 -> k+2), >= 0 inside
-  // after the fill-rule bias, at fixed-point sample positions.
-  std::int64_t a[3], b[3], c[3];
-  std::int64_t area;
-};
-
-EdgeSetup edges_of(const Record& r) {
-  EdgeSetup e;
-  for (int k = 0; k < 3; ++k) {
-    int i = (k + 1) % 3, j = (k + 2) % 3;
-    std::int64_t dx = std::int64_t(r.x[j]) - r.x[i], dy = std::int64_t(r.y[j]) - r.y[i];
-    // E(p) = dx * (p.y - y_i) - dy * (p.x - x_i)
-    e.a[k] = -dy;
-    e.b[k] = dx;
-    e.c[k] = dy * r.x[i] - dx * r.y[i] + (top_left(dx, dy) ? 0 : -1);
-  }
-  e.area = (std::int64_t(r.x[1]) - r.x[0]) * (std::int64_t(r.y[2]) - r.y[0]) -
-           (std::int64_t(r.x[2]) - r.x[0]) * (std::int64_t(r.y[1]) - r.y[0]);
-  return e;
-}
-
-constexpr std::uint32_t kNoTriangle = 0xFFFFFFFFu;
-constexpr int kTilePixels = kTileSize * kTileSize;
-
-struct TileScratch {
-  float depth[kTilePixels];
-  std::uint32_t id[kTilePixels];
-  float color[kTilePixels][4];
-  ShadeScratch shade;
-  std::uint16_t batch_pixel[ShadeScratch::kCapacity];
-};
-
 }  // namespace
 
 struct Pipeline::Impl {
@@ -608,9 +495,10 @@ struct Pipeline::Impl {
   std::vector<Chunk> chunks;
   std::vector<std::vector<FlatColors>> flat_scratch;
 
+  std::vector<TileState> tile_states;
+  std::vector<ChunkView> chunk_views;
+
   void render(const Frame& frame, const ColorTarget& color, float* depth);
-  void run_tile(const Frame& frame, const SetupContext& ctx, const ColorTarget& target,
-                float* depth, int tile, TileScratch& ts);
 };
 
 Pipeline::Pipeline(int threads) : impl_(std::make_unique<Impl>(threads)) {}
@@ -623,269 +511,35 @@ void Pipeline::render(const Frame& frame, const ColorTarget& color, float* depth
 
 namespace {
 
-void load_tile(const Frame& frame, const ColorTarget& t, const float* depth, int x0, int y0, int w,
-               int h, TileScratch& ts) {
-  // The cleared rectangle in raster space (everything when clear_rect is empty).
-  const WindowRect& cr = frame.clear_rect;
-  const bool whole = cr.width <= 0 || cr.height <= 0;
-  const int cx0 = whole ? 0 : cr.x, cx1 = whole ? t.width : cr.x + cr.width;
-  const int cy0 = whole ? 0 : t.height - (cr.y + cr.height), cy1 = whole ? t.height : t.height - cr.y;
-  for (int y = 0; y < h; ++y) {
-    const std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
-    for (int x = 0; x < w; ++x) {
-      int i = y * kTileSize + x;
-      ts.id[i] = kNoTriangle;
-      const bool in_clear = x0 + x >= cx0 && x0 + x < cx1 && y0 + y >= cy0 && y0 + y < cy1;
-      ts.depth[i] = frame.clear_depth && in_clear ? frame.clear_depth_value
-                                                  : depth[static_cast<std::size_t>(y0 + y) * t.width + x0 + x];
-      float* c = ts.color[i];
-      if (frame.clear_color && in_clear) {
-        c[0] = frame.clear_color_value.x;
-        c[1] = frame.clear_color_value.y;
-        c[2] = frame.clear_color_value.z;
-        c[3] = frame.clear_color_value.w;
-        continue;
-      }
-      // Loading undoes the store's encoding for 8-bit targets (exact for linear).
-      int px = x0 + x;
-      auto dec = [&](std::uint8_t v) {
-        float f = v / 255.0f;
-        return t.gamma == Gamma::kSrgb ? srgb_decode(f) : f;
-      };
-      switch (t.format) {
-        case TargetFormat::kRgba8: {
-          const std::uint8_t* p = row + 4 * px;
-          c[0] = dec(p[0]), c[1] = dec(p[1]), c[2] = dec(p[2]), c[3] = p[3] / 255.0f;
-          break;
-        }
-        case TargetFormat::kBgra8: {
-          const std::uint8_t* p = row + 4 * px;
-          c[0] = dec(p[2]), c[1] = dec(p[1]), c[2] = dec(p[0]), c[3] = p[3] / 255.0f;
-          break;
-        }
-        case TargetFormat::kArgb8: {
-          const std::uint8_t* p = row + 4 * px;
-          c[0] = dec(p[1]), c[1] = dec(p[2]), c[2] = dec(p[3]), c[3] = p[0] / 255.0f;
-          break;
-        }
-        case TargetFormat::kRgb8: {
-          const std::uint8_t* p = row + 3 * px;
-          c[0] = dec(p[0]), c[1] = dec(p[1]), c[2] = dec(p[2]), c[3] = 1.0f;
-          break;
-        }
-        case TargetFormat::kBgr8: {
-          const std::uint8_t* p = row + 3 * px;
-          c[0] = dec(p[2]), c[1] = dec(p[1]), c[2] = dec(p[0]), c[3] = 1.0f;
-          break;
-        }
-        case TargetFormat::kRgba32f: {
-          std::memcpy(c, row + 16 * px, 16);
-          if (t.gamma == Gamma::kSrgb)
-            for (int k = 0; k < 3; ++k) c[k] = srgb_decode(c[k]);
-          break;
-        }
-      }
-    }
-  }
+TileFn pick_tile_kernel() {
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl"))
+    return avx512::run_tile;
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return avx2::run_tile;
+  return generic::run_tile;
 }
 
-void store_tile(const ColorTarget& t, float* depth, int x0, int y0, int w, int h,
-                const TileScratch& ts) {
-  for (int y = 0; y < h; ++y) {
-    std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
-    for (int x = 0; x < w; ++x) {
-      int i = y * kTileSize + x;
-      depth[static_cast<std::size_t>(y0 + y) * t.width + x0 + x] = ts.depth[i];
-      float c[4] = {ts.color[i][0], ts.color[i][1], ts.color[i][2], ts.color[i][3]};
-      if (t.gamma == Gamma::kSrgb)
-        for (int k = 0; k < 3; ++k) c[k] = srgb_encode(c[k]);
-      int px = x0 + x;
-      switch (t.format) {
-        case TargetFormat::kRgba8: {
-          std::uint8_t* p = row + 4 * px;
-          p[0] = to_unorm8(c[0]), p[1] = to_unorm8(c[1]), p[2] = to_unorm8(c[2]), p[3] = to_unorm8(c[3]);
-          break;
-        }
-        case TargetFormat::kBgra8: {
-          std::uint8_t* p = row + 4 * px;
-          p[0] = to_unorm8(c[2]), p[1] = to_unorm8(c[1]), p[2] = to_unorm8(c[0]), p[3] = to_unorm8(c[3]);
-          break;
-        }
-        case TargetFormat::kArgb8: {
-          std::uint8_t* p = row + 4 * px;
-          p[0] = to_unorm8(c[3]), p[1] = to_unorm8(c[0]), p[2] = to_unorm8(c[1]), p[3] = to_unorm8(c[2]);
-          break;
-        }
-        case TargetFormat::kRgb8: {
-          std::uint8_t* p = row + 3 * px;
-          p[0] = to_unorm8(c[0]), p[1] = to_unorm8(c[1]), p[2] = to_unorm8(c[2]);
-          break;
-        }
-        case TargetFormat::kBgr8: {
-          std::uint8_t* p = row + 3 * px;
-          p[0] = to_unorm8(c[2]), p[1] = to_unorm8(c[1]), p[2] = to_unorm8(c[0]);
-          break;
-        }
-        case TargetFormat::kRgba32f: {
-          if (t.clamp)
-            for (int k = 0; k < 4; ++k) c[k] = clamp01(c[k]);
-          std::memcpy(row + 16 * px, c, 16);
-          break;
-        }
-      }
-    }
-  }
+const TileFn kRunTile = pick_tile_kernel();
+
+TileState tile_state_of(const DrawState& s) {
+  TileState t;
+  t.lighting = &s.lighting;
+  t.front = s.front;
+  t.back = s.back;
+  t.color_material_front = s.color_material;
+  t.color_material_back = s.back_color();
+  t.shading = s.shading;
+  t.depth_func = s.depth_func;
+  t.lit = s.lit;
+  t.two_sided = s.two_sided;
+  t.separate_specular = s.separate_specular;
+  t.depth_test = s.depth_test;
+  t.depth_write = s.depth_write;
+  return t;
 }
 
 }  // namespace
-
-void Pipeline::Impl::run_tile(const Frame& frame, const SetupContext& ctx, const ColorTarget& target,
-                              float* depth, int tile, TileScratch& ts) {
-  const int tx = tile % ctx.tiles_x, ty = tile / ctx.tiles_x;
-  const int x0 = tx * kTileSize, y0 = ty * kTileSize;
-  const int w = std::min(kTileSize, target.width - x0), h = std::min(kTileSize, target.height - y0);
-  load_tile(frame, target, depth, x0, y0, w, h, ts);
-
-  // Visibility: depth test every covered sample, remember the winning triangle.
-  for (std::uint32_t ci = 0; ci < chunks.size(); ++ci) {
-    const Chunk& chunk = chunks[ci];
-    if (chunk.records.empty()) continue;
-    const DrawState& s = frame.states[frame.draws[chunk.draw].state];
-    const bool test = s.depth_test, write = s.depth_test && s.depth_write;
-    for (std::uint32_t bi = chunk.bin_offsets[tile]; bi < chunk.bin_offsets[tile + 1]; ++bi) {
-      const std::uint16_t local = chunk.bin_items[bi];
-      const Record& r = chunk.records[local];
-      const std::uint32_t id = (ci << 16) | local;
-      EdgeSetup e = edges_of(r);
-      const int px0 = std::max(r.min_x, x0), px1 = std::min(r.max_x, x0 + w - 1);
-      const int py0 = std::max(r.min_y, y0), py1 = std::min(r.max_y, y0 + h - 1);
-      if (px0 > px1 || py0 > py1) continue;
-      const float inv_area = 1.0f / static_cast<float>(e.area);
-      // Depth is affine in screen space. Written as z0 plus weighted differences, a plane
-      // of constant depth gives exactly that depth (no rounding of a weighted sum).
-      const float dz1 = r.z[1] - r.z[0], dz2 = r.z[2] - r.z[0];
-      for (int py = py0; py <= py1; ++py) {
-        const std::int64_t sy = std::int64_t(py) * kOne + kHalf;
-        const std::int64_t sx0 = std::int64_t(px0) * kOne + kHalf;
-        std::int64_t e0 = e.a[0] * sx0 + e.b[0] * sy + e.c[0];
-        std::int64_t e1 = e.a[1] * sx0 + e.b[1] * sy + e.c[1];
-        std::int64_t e2 = e.a[2] * sx0 + e.b[2] * sy + e.c[2];
-        const std::int64_t step0 = e.a[0] * kOne, step1 = e.a[1] * kOne, step2 = e.a[2] * kOne;
-        for (int px = px0; px <= px1; ++px, e0 += step0, e1 += step1, e2 += step2) {
-          if ((e0 | e1 | e2) < 0) continue;
-          float z = r.z[0] + (static_cast<float>(e1) * dz1 + static_cast<float>(e2) * dz2) * inv_area;
-          const int i = (py - y0) * kTileSize + (px - x0);
-          if (test && !depth_passes(s.depth_func, z, ts.depth[i])) continue;
-          if (write) ts.depth[i] = z;
-          ts.id[i] = id;
-        }
-      }
-    }
-  }
-
-  // Shading: each visible pixel once. Per-pixel lighting is batched by draw and side.
-  ShadeScratch& k = ts.shade;
-  int batch = 0;
-  std::uint32_t batch_state = 0;
-  bool batch_back = false;
-  auto flush = [&] {
-    if (batch == 0) return;
-    const DrawState& s = frame.states[batch_state];
-    const bool back = batch_back && s.two_sided;
-    shade(s.lighting, back ? s.back : s.front, back ? s.back_color() : s.color_material,
-          k.points(batch), k.terms());
-    for (int b = 0; b < batch; ++b) k.combined(b, s.separate_specular, frame.output, ts.color[ts.batch_pixel[b]]);
-    batch = 0;
-  };
-  for (int py = 0; py < h; ++py) {
-    for (int px = 0; px < w; ++px) {
-      const int i = py * kTileSize + px;
-      const std::uint32_t id = ts.id[i];
-      if (id == kNoTriangle) continue;
-      const Chunk& chunk = chunks[id >> 16];
-      const Record& r = chunk.records[id & 0xFFFF];
-      const std::uint32_t state_index = frame.draws[chunk.draw].state;
-      const DrawState& s = frame.states[state_index];
-      float* out = ts.color[i];
-      if (frame.output == RenderOutput::kDepth) {
-        out[0] = out[1] = out[2] = ts.depth[i];
-        out[3] = 1.0f;
-        continue;
-      }
-      if (s.shading == ShadingMode::kFlat && frame.output != RenderOutput::kNormal) {
-        for (int c = 0; c < 3; ++c) out[c] = clamp01(r.flat[c] + r.flat_spec[c]);
-        out[3] = clamp01(r.flat[3]);
-        continue;
-      }
-      // Perspective-correct barycentrics at the pixel centre: screen-space weights
-      // divided by each vertex's w, renormalized.
-      const float sx = static_cast<float>(x0 + px) + 0.5f, sy = static_cast<float>(y0 + py) + 0.5f;
-      float lam[3];
-      for (int q = 0; q < 3; ++q) {
-        int a = (q + 1) % 3, b = (q + 2) % 3;
-        float ax = r.x[a] * (1.0f / kOne), ay = r.y[a] * (1.0f / kOne);
-        float bx = r.x[b] * (1.0f / kOne), by = r.y[b] * (1.0f / kOne);
-        lam[q] = ((bx - ax) * (sy - ay) - (by - ay) * (sx - ax)) * r.inv_w[q];
-      }
-      const float norm = 1.0f / (lam[0] + lam[1] + lam[2]);
-      const float b0 = lam[0] * norm, b1 = lam[1] * norm, b2 = lam[2] * norm;
-      const VertexOut &v0 = *r.v[0], &v1 = *r.v[1], &v2 = *r.v[2];
-      auto interp = [&](const float* f0, const float* f1, const float* f2, int n, float* dst) {
-        for (int c = 0; c < n; ++c) dst[c] = b0 * f0[c] + b1 * f1[c] + b2 * f2[c];
-      };
-      if (frame.output == RenderOutput::kNormal) {
-        float n[3];
-        interp(v0.normal, v1.normal, v2.normal, 3, n);
-        Vec3 unit = normalize({n[0], n[1], n[2]});
-        if (r.back && s.two_sided) unit = -unit;
-        out[0] = unit.x * 0.5f + 0.5f;
-        out[1] = unit.y * 0.5f + 0.5f;
-        out[2] = unit.z * 0.5f + 0.5f;
-        out[3] = 1.0f;
-        continue;
-      }
-      if (!s.lit) {
-        interp(v0.color, v1.color, v2.color, 4, out);
-        for (int c = 0; c < 4; ++c) out[c] = frame.output == RenderOutput::kColor ? clamp01(out[c]) : 0.0f;
-        continue;
-      }
-      if (s.shading == ShadingMode::kGouraud) {
-        const bool back = r.back && s.two_sided;
-        float prim[4], sec[3];
-        interp(back ? v0.back_lit : v0.lit, back ? v1.back_lit : v1.lit, back ? v2.back_lit : v2.lit, 4, prim);
-        interp(back ? v0.back_lit_spec : v0.lit_spec, back ? v1.back_lit_spec : v1.lit_spec,
-               back ? v2.back_lit_spec : v2.lit_spec, 3, sec);
-        for (int c = 0; c < 3; ++c) out[c] = clamp01(prim[c] + sec[c]);
-        out[3] = clamp01(prim[3]);
-        continue;
-      }
-      // Phong: interpolate position and normal, renormalize, light per pixel.
-      const bool back = r.back && s.two_sided;
-      if (batch > 0 && (batch_state != state_index || batch_back != back || batch == ShadeScratch::kCapacity))
-        flush();
-      batch_state = state_index;
-      batch_back = back;
-      float p[3], n[3], col[4];
-      interp(v0.eye, v1.eye, v2.eye, 3, p);
-      interp(v0.normal, v1.normal, v2.normal, 3, n);
-      interp(v0.color, v1.color, v2.color, 4, col);
-      float len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-      float inv_len = len2 > 0.0f ? 1.0f / std::sqrt(len2) : 0.0f;
-      if (back) inv_len = -inv_len;
-      k.px[batch] = p[0];
-      k.py[batch] = p[1];
-      k.pz[batch] = p[2];
-      k.nx[batch] = n[0] * inv_len;
-      k.ny[batch] = n[1] * inv_len;
-      k.nz[batch] = n[2] * inv_len;
-      for (int c = 0; c < 4; ++c) k.col[c][batch] = col[c];
-      ts.batch_pixel[batch] = static_cast<std::uint16_t>(i);
-      ++batch;
-    }
-  }
-  flush();
-  store_tile(target, depth, x0, y0, w, h, ts);
-}
 
 void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float* depth) {
   if (target.width < 1 || target.height < 1 || target.width > kMaxImageSide ||
@@ -1026,11 +680,32 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   });
 
   // 3. Tiles: visibility, shading, store.
+  tile_states.clear();
+  for (const DrawState& st : frame.states) tile_states.push_back(tile_state_of(st));
+  chunk_views.clear();
+  for (const Chunk& ch : chunks) {
+    if (ch.records.empty()) continue;
+    chunk_views.push_back({ch.records.data(), ch.bin_offsets.data(), ch.bin_items.data(),
+                           frame.draws[ch.draw].state});
+  }
+  TileJob job;
+  job.states = tile_states.data();
+  job.chunks = chunk_views.data();
+  job.chunk_count = static_cast<int>(chunk_views.size());
+  job.target = target;
+  job.depth = depth;
+  job.tiles_x = ctx.tiles_x;
+  job.output = frame.output;
+  job.clear_color = frame.clear_color;
+  job.clear_depth = frame.clear_depth;
+  job.clear_color_value = frame.clear_color_value;
+  job.clear_depth_value = frame.clear_depth_value;
+  job.clear_rect = frame.clear_rect;
   const int tiles_y = (target.height + kTileSize - 1) / kTileSize;
   std::atomic<int> tiles_done{0};
   const int tile_count = ctx.tiles_x * tiles_y;
   pool.parallel_for(tile_count, [&](int tile, int worker) {
-    run_tile(frame, ctx, target, depth, tile, *tile_scratch[worker]);
+    kRunTile(job, tile, *tile_scratch[worker]);
     const int done = tiles_done.fetch_add(1, std::memory_order_relaxed) + 1;
     if (frame.progress) frame.progress(done, tile_count);
   });

@@ -1,0 +1,111 @@
+// Data shared by the pipeline's front half (pipeline.cpp: vertices, clipping, setup,
+// binning) and its back half (tile_kernel.inl: visibility, shading, store), which is
+// compiled once per instruction set.
+//
+// Only plain data lives here. Code that both halves would inline must not: an inline
+// function compiled with AVX-512 in one translation unit and without in another is one
+// symbol to the linker, which may keep the AVX-512 copy for everyone.
+#pragma once
+
+#include <cstdint>
+
+#include "lighting/lighting.hpp"
+#include "raster/frame.hpp"
+#include "raster/pipeline.hpp"
+
+namespace softlight::raster {
+
+// Vertex stage output: plain floats, so clipping can interpolate it as an array.
+struct VertexOut {
+  float clip[4];
+  float eye[3];        // eye-space position (divided by w)
+  float normal[3];     // eye-space normal (normalized if the state asks)
+  float color[4];      // the vertex colour as given (unlit drawing, colour material)
+  float lit[4];        // Gouraud / provoking vertex: front colour, clamped (primary)
+  float lit_spec[3];   // front secondary colour (separate specular), clamped
+  float back_lit[4];   // the same for back faces under two-sided lighting
+  float back_lit_spec[3];
+  float uv[2];
+};
+constexpr int kVertexFloats = sizeof(VertexOut) / sizeof(float);
+static_assert(sizeof(VertexOut) == kVertexFloats * sizeof(float));
+
+// A triangle ready to rasterize.
+struct Record {
+  std::int32_t x[3], y[3];  // raster space (y down), fixed point, area > 0 in this order
+  float z[3];               // window depth
+  float inv_w[3];           // 1 / clip w
+  const VertexOut* v[3];
+  float flat[4];            // flat shading: the face's colour (front or back as it faces)
+  float flat_spec[3];
+  std::int32_t min_x, min_y, max_x, max_y;  // pixels whose centres may be covered
+  bool back;
+};
+
+constexpr std::int64_t kOne = 1 << kSubpixelBits;
+constexpr std::int64_t kHalf = kOne / 2;
+constexpr std::uint32_t kNoTriangle = 0xFFFFFFFFu;
+
+// What the tile stage needs of a DrawState, flattened.
+struct TileState {
+  const LightingModel* lighting;
+  Material front, back;
+  ColorMaterial color_material_front, color_material_back;
+  ShadingMode shading;
+  DepthTest depth_func;
+  bool lit, two_sided, separate_specular, depth_test, depth_write;
+};
+
+// A chunk's setup triangles and its bins (records per tile, CSR).
+struct ChunkView {
+  const Record* records;
+  const std::uint32_t* bin_offsets;  // tiles + 1
+  const std::uint16_t* bin_items;
+  std::uint32_t state;  // index into TileJob::states
+};
+
+struct TileJob {
+  const TileState* states;
+  const ChunkView* chunks;
+  int chunk_count;
+  ColorTarget target;
+  float* depth;
+  int tiles_x;
+  RenderOutput output;
+  bool clear_color, clear_depth;
+  Vec4 clear_color_value;
+  float clear_depth_value;
+  WindowRect clear_rect;
+};
+
+// Structure-of-arrays space for one call of the lighting kernel.
+struct ShadeScratch {
+  static constexpr int kCapacity = 256;
+  float px[kCapacity], py[kCapacity], pz[kCapacity];
+  float nx[kCapacity], ny[kCapacity], nz[kCapacity];
+  float col[4][kCapacity];
+  float amb[3][kCapacity], dif[3][kCapacity], spe[3][kCapacity], alpha[kCapacity];
+};
+
+constexpr int kTilePixels = kTileSize * kTileSize;
+
+struct TileScratch {
+  float depth[kTilePixels];
+  std::uint32_t id[kTilePixels];
+  float color[kTilePixels][4];
+  ShadeScratch shade;
+  std::uint16_t batch_pixel[ShadeScratch::kCapacity];
+};
+
+using TileFn = void (*)(const TileJob& job, int tile, TileScratch& scratch);
+
+#define SOFTLIGHT_DECLARE_TILE_KERNEL(isa) \
+  namespace isa {                         \
+  void run_tile(const TileJob& job, int tile, TileScratch& scratch); \
+  }
+SOFTLIGHT_DECLARE_TILE_KERNEL(generic)
+SOFTLIGHT_DECLARE_TILE_KERNEL(avx2)
+SOFTLIGHT_DECLARE_TILE_KERNEL(avx512)
+#undef SOFTLIGHT_DECLARE_TILE_KERNEL
+
+}  // namespace softlight::raster

@@ -1,0 +1,553 @@
+// The tile stage: for one screen tile, load the target, resolve visibility (depth and
+// the covering triangle of every pixel), shade each visible pixel once, and store.
+// Compiled once per instruction set inside namespace SOFTLIGHT_ISA (tile_isa.cpp); the
+// pipeline picks one at run time. Loops over pixels are written for the vectorizer.
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "raster/pipeline_internal.hpp"
+
+namespace softlight::raster::SOFTLIGHT_ISA {
+
+namespace {
+
+[[gnu::always_inline]] inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
+// Edge (a -> b) is a top edge (horizontal, above the interior) or a left edge; in
+// raster space with positive area, that is dy < 0, or dy == 0 and dx > 0.
+[[gnu::always_inline]] inline bool top_left(std::int64_t dx, std::int64_t dy) {
+  return dy < 0 || (dy == 0 && dx > 0);
+}
+
+struct Edges {
+  // E_k(x, y) = a_k * x + b_k * y + c_k for edge k (vertices k+1 -> k+2), >= 0 inside
+  // after the fill-rule bias, at fixed-point sample positions.
+  std::int64_t a[3], b[3], c[3];
+  std::int64_t area;
+};
+
+Edges edges_of(const Record& r) {
+  Edges e;
+  for (int k = 0; k < 3; ++k) {
+    int i = (k + 1) % 3, j = (k + 2) % 3;
+    std::int64_t dx = std::int64_t(r.x[j]) - r.x[i], dy = std::int64_t(r.y[j]) - r.y[i];
+    // E(p) = dx * (p.y - y_i) - dy * (p.x - x_i)
+    e.a[k] = -dy;
+    e.b[k] = dx;
+    e.c[k] = dy * r.x[i] - dx * r.y[i] + (top_left(dx, dy) ? 0 : -1);
+  }
+  e.area = (std::int64_t(r.x[1]) - r.x[0]) * (std::int64_t(r.y[2]) - r.y[0]) -
+           (std::int64_t(r.x[2]) - r.x[0]) * (std::int64_t(r.y[1]) - r.y[0]);
+  return e;
+}
+
+template <DepthTest kFunc>
+[[gnu::always_inline]] inline bool depth_passes(float z, float stored) {
+  if constexpr (kFunc == DepthTest::kNever) return false;
+  if constexpr (kFunc == DepthTest::kLess) return z < stored;
+  if constexpr (kFunc == DepthTest::kEqual) return z == stored;
+  if constexpr (kFunc == DepthTest::kLessEqual) return z <= stored;
+  if constexpr (kFunc == DepthTest::kGreater) return z > stored;
+  if constexpr (kFunc == DepthTest::kNotEqual) return z != stored;
+  if constexpr (kFunc == DepthTest::kGreaterEqual) return z >= stored;
+  return true;
+}
+
+// One row segment of a triangle's coverage: samples px0..px1 of row py. Branch-free
+// per pixel so that it vectorizes (int64 edge values, selects for the writes).
+template <DepthTest kFunc, bool kTest, bool kWrite>
+void cover_span(const Edges& e, const Record& r, float inv_area, float dz1, float dz2, int px0, int px1,
+                int py, float* __restrict depth, std::uint32_t* __restrict ids, std::uint32_t id) {
+  const std::int64_t sy = std::int64_t(py) * kOne + kHalf;
+  const std::int64_t sx0 = std::int64_t(px0) * kOne + kHalf;
+  const std::int64_t e0 = e.a[0] * sx0 + e.b[0] * sy + e.c[0];
+  const std::int64_t e1 = e.a[1] * sx0 + e.b[1] * sy + e.c[1];
+  const std::int64_t e2 = e.a[2] * sx0 + e.b[2] * sy + e.c[2];
+  const std::int64_t s0 = e.a[0] * kOne, s1 = e.a[1] * kOne, s2 = e.a[2] * kOne;
+  const int n = px1 - px0 + 1;
+  for (int j = 0; j < n; ++j) {
+    const std::int64_t f0 = e0 + s0 * j, f1 = e1 + s1 * j, f2 = e2 + s2 * j;
+    const bool inside = (f0 | f1 | f2) >= 0;
+    // Depth is affine in screen space. Written as z0 plus weighted differences, a plane
+    // of constant depth gives exactly that depth.
+    const float z = r.z[0] + (static_cast<float>(f1) * dz1 + static_cast<float>(f2) * dz2) * inv_area;
+    const float stored = depth[j];
+    const bool pass = inside && (!kTest || depth_passes<kFunc>(z, stored));
+    if constexpr (kWrite) depth[j] = pass ? z : stored;
+    ids[j] = pass ? id : ids[j];
+  }
+}
+
+template <DepthTest kFunc>
+void cover(const Edges& e, const Record& r, bool test, bool write, float inv_area, float dz1, float dz2,
+           int px0, int px1, int py, float* depth, std::uint32_t* ids, std::uint32_t id) {
+  if (!test)
+    cover_span<DepthTest::kAlways, false, false>(e, r, inv_area, dz1, dz2, px0, px1, py, depth, ids, id);
+  else if (write)
+    cover_span<kFunc, true, true>(e, r, inv_area, dz1, dz2, px0, px1, py, depth, ids, id);
+  else
+    cover_span<kFunc, true, false>(e, r, inv_area, dz1, dz2, px0, px1, py, depth, ids, id);
+}
+
+using CoverFn = void (*)(const Edges&, const Record&, bool, bool, float, float, float, int, int, int, float*,
+                         std::uint32_t*, std::uint32_t);
+
+CoverFn cover_for(DepthTest f) {
+  switch (f) {
+    case DepthTest::kNever: return cover<DepthTest::kNever>;
+    case DepthTest::kLess: return cover<DepthTest::kLess>;
+    case DepthTest::kEqual: return cover<DepthTest::kEqual>;
+    case DepthTest::kLessEqual: return cover<DepthTest::kLessEqual>;
+    case DepthTest::kGreater: return cover<DepthTest::kGreater>;
+    case DepthTest::kNotEqual: return cover<DepthTest::kNotEqual>;
+    case DepthTest::kGreaterEqual: return cover<DepthTest::kGreaterEqual>;
+    case DepthTest::kAlways: return cover<DepthTest::kAlways>;
+  }
+  return cover<DepthTest::kAlways>;
+}
+
+void load_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts) {
+  const ColorTarget& t = job.target;
+  // The cleared rectangle in raster space (everything when clear_rect is empty).
+  const WindowRect& cr = job.clear_rect;
+  const bool whole = cr.width <= 0 || cr.height <= 0;
+  const int cx0 = whole ? 0 : cr.x, cx1 = whole ? t.width : cr.x + cr.width;
+  const int cy0 = whole ? 0 : t.height - (cr.y + cr.height), cy1 = whole ? t.height : t.height - cr.y;
+  auto dec = [&](std::uint8_t v) {
+    float f = static_cast<float>(v) * (1.0f / 255.0f);
+    return t.gamma == Gamma::kSrgb ? srgb_decode(f) : f;
+  };
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
+    const float* depth_row = job.depth + static_cast<std::size_t>(y0 + y) * t.width + x0;
+    const bool row_in = y0 + y >= cy0 && y0 + y < cy1;
+    for (int x = 0; x < w; ++x) {
+      const int i = y * kTileSize + x;
+      ts.id[i] = kNoTriangle;
+      const bool in_clear = row_in && x0 + x >= cx0 && x0 + x < cx1;
+      ts.depth[i] = job.clear_depth && in_clear ? job.clear_depth_value : depth_row[x];
+      float* c = ts.color[i];
+      if (job.clear_color && in_clear) {
+        c[0] = job.clear_color_value.x;
+        c[1] = job.clear_color_value.y;
+        c[2] = job.clear_color_value.z;
+        c[3] = job.clear_color_value.w;
+        continue;
+      }
+      // Loading undoes the store's encoding for 8-bit targets (exact for linear).
+      const int px = x0 + x;
+      switch (t.format) {
+        case TargetFormat::kRgba8: {
+          const std::uint8_t* p = row + 4 * px;
+          c[0] = dec(p[0]), c[1] = dec(p[1]), c[2] = dec(p[2]), c[3] = p[3] / 255.0f;
+          break;
+        }
+        case TargetFormat::kBgra8: {
+          const std::uint8_t* p = row + 4 * px;
+          c[0] = dec(p[2]), c[1] = dec(p[1]), c[2] = dec(p[0]), c[3] = p[3] / 255.0f;
+          break;
+        }
+        case TargetFormat::kArgb8: {
+          const std::uint8_t* p = row + 4 * px;
+          c[0] = dec(p[1]), c[1] = dec(p[2]), c[2] = dec(p[3]), c[3] = p[0] / 255.0f;
+          break;
+        }
+        case TargetFormat::kRgb8: {
+          const std::uint8_t* p = row + 3 * px;
+          c[0] = dec(p[0]), c[1] = dec(p[1]), c[2] = dec(p[2]), c[3] = 1.0f;
+          break;
+        }
+        case TargetFormat::kBgr8: {
+          const std::uint8_t* p = row + 3 * px;
+          c[0] = dec(p[2]), c[1] = dec(p[1]), c[2] = dec(p[0]), c[3] = 1.0f;
+          break;
+        }
+        case TargetFormat::kRgba32f: {
+          std::memcpy(c, row + 16 * px, 16);
+          if (t.gamma == Gamma::kSrgb)
+            for (int k = 0; k < 3; ++k) c[k] = srgb_decode(c[k]);
+          break;
+        }
+      }
+    }
+  }
+}
+
+// round(clamp(v) * 255), branch-free for the vectorizer (NaN maps to 0).
+[[gnu::always_inline]] inline std::uint8_t unorm8(float v) {
+  float c = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+  return static_cast<std::uint8_t>(static_cast<int>(c * 255.0f + 0.5f));
+}
+
+void store_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts) {
+  const ColorTarget& t = job.target;
+  if (t.gamma == Gamma::kSrgb) {
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        for (int k = 0; k < 3; ++k) ts.color[y * kTileSize + x][k] = srgb_encode(ts.color[y * kTileSize + x][k]);
+  }
+  for (int y = 0; y < h; ++y) {
+    std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
+    std::memcpy(job.depth + static_cast<std::size_t>(y0 + y) * t.width + x0, ts.depth + y * kTileSize,
+                sizeof(float) * static_cast<std::size_t>(w));
+    const float(*c)[4] = ts.color + y * kTileSize;
+    switch (t.format) {
+      case TargetFormat::kRgba8: {
+        std::uint8_t* __restrict p = row + 4 * x0;
+        for (int x = 0; x < w; ++x)
+          for (int k = 0; k < 4; ++k) p[4 * x + k] = unorm8(c[x][k]);
+        break;
+      }
+      case TargetFormat::kBgra8: {
+        std::uint8_t* p = row + 4 * x0;
+        for (int x = 0; x < w; ++x) {
+          p[4 * x] = unorm8(c[x][2]), p[4 * x + 1] = unorm8(c[x][1]);
+          p[4 * x + 2] = unorm8(c[x][0]), p[4 * x + 3] = unorm8(c[x][3]);
+        }
+        break;
+      }
+      case TargetFormat::kArgb8: {
+        std::uint8_t* p = row + 4 * x0;
+        for (int x = 0; x < w; ++x) {
+          p[4 * x] = unorm8(c[x][3]), p[4 * x + 1] = unorm8(c[x][0]);
+          p[4 * x + 2] = unorm8(c[x][1]), p[4 * x + 3] = unorm8(c[x][2]);
+        }
+        break;
+      }
+      case TargetFormat::kRgb8: {
+        std::uint8_t* p = row + 3 * x0;
+        for (int x = 0; x < w; ++x)
+          for (int k = 0; k < 3; ++k) p[3 * x + k] = unorm8(c[x][k]);
+        break;
+      }
+      case TargetFormat::kBgr8: {
+        std::uint8_t* p = row + 3 * x0;
+        for (int x = 0; x < w; ++x) {
+          p[3 * x] = unorm8(c[x][2]), p[3 * x + 1] = unorm8(c[x][1]), p[3 * x + 2] = unorm8(c[x][0]);
+        }
+        break;
+      }
+      case TargetFormat::kRgba32f: {
+        float* p = reinterpret_cast<float*>(row) + 4 * x0;
+        for (int x = 0; x < w; ++x)
+          for (int k = 0; k < 4; ++k) p[4 * x + k] = t.clamp ? clamp01(c[x][k]) : c[x][k];
+        break;
+      }
+    }
+  }
+}
+
+// Perspective-correct interpolation as plane equations in pixel coordinates: for a
+// triangle with screen-space barycentrics l_i(x, y) (affine), an attribute is
+//   f = sum(l_i f_i / w_i) / sum(l_i / w_i),
+// a ratio of two affine functions. Up to kMaxAttributes attributes share the
+// denominator plane.
+constexpr int kMaxAttributes = 12;
+
+struct Planes {
+  float q[3];  // sum(l_i / w_i) = q[0] + q[1] x + q[2] y
+  float f[kMaxAttributes][3];
+  int count;
+};
+
+// Barycentric planes of a record: l_i = la[i] x + lb[i] y + lc[i] at pixel centres.
+struct Barycentric {
+  float la[3], lb[3], lc[3];
+};
+
+// Pixel coordinates are taken relative to (ox, oy), the tile's corner, so that the
+// planes' constant terms stay small and float evaluation keeps its precision.
+Barycentric barycentric_of(const Record& r, int ox, int oy) {
+  Barycentric b;
+  double x[3], y[3];
+  for (int i = 0; i < 3; ++i) {
+    x[i] = r.x[i] / double(kOne) - ox;
+    y[i] = r.y[i] / double(kOne) - oy;
+  }
+  const double area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+  const double inv_area = 1.0 / area;
+  for (int q = 0; q < 3; ++q) {
+    int a = (q + 1) % 3, c = (q + 2) % 3;
+    // E(p) = (xc - xa)(py - ya) - (yc - ya)(px - xa), over the area.
+    double ea = -(y[c] - y[a]), eb = (x[c] - x[a]), ec = (y[c] - y[a]) * x[a] - (x[c] - x[a]) * y[a];
+    b.la[q] = static_cast<float>(ea * inv_area);
+    b.lb[q] = static_cast<float>(eb * inv_area);
+    b.lc[q] = static_cast<float>(ec * inv_area);
+  }
+  return b;
+}
+
+// Planes for the attributes at `offsets` (float offsets into VertexOut), in pixel
+// coordinates relative to (ox, oy).
+void make_planes(const Record& r, int ox, int oy, const int* offsets, int count, Planes& p) {
+  const Barycentric b = barycentric_of(r, ox, oy);
+  for (int k = 0; k < 3; ++k) p.q[k] = 0.0f;
+  const float* lk[3] = {b.la, b.lb, b.lc};
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) p.q[k] += lk[k][i] * r.inv_w[i];
+  p.count = count;
+  for (int a = 0; a < count; ++a) {
+    for (int k = 0; k < 3; ++k) p.f[a][k] = 0.0f;
+    for (int i = 0; i < 3; ++i) {
+      const float v = reinterpret_cast<const float*>(r.v[i])[offsets[a]] * r.inv_w[i];
+      for (int k = 0; k < 3; ++k) p.f[a][k] += lk[k][i] * v;
+    }
+  }
+}
+
+// Evaluates the planes for n pixels of row y starting at pixel x0 (centres at +0.5;
+// coordinates relative to the planes' origin), writing attribute a of pixel j to
+// out[a][j].
+void eval_planes(const Planes& p, int x0, int y, int n, float* const* out) {
+  const float cy = static_cast<float>(y) + 0.5f;
+  float rq[kTileSize];
+  const float q0 = p.q[0] * (static_cast<float>(x0) + 0.5f) + p.q[1] * cy + p.q[2];
+  for (int j = 0; j < n; ++j) rq[j] = 1.0f / (q0 + p.q[0] * static_cast<float>(j));
+  for (int a = 0; a < p.count; ++a) {
+    const float f0 = p.f[a][0] * (static_cast<float>(x0) + 0.5f) + p.f[a][1] * cy + p.f[a][2];
+    const float fx = p.f[a][0];
+    float* __restrict dst = out[a];
+    for (int j = 0; j < n; ++j) dst[j] = (f0 + fx * static_cast<float>(j)) * rq[j];
+  }
+}
+
+int off(const float* member, const VertexOut& base) {
+  return static_cast<int>(member - reinterpret_cast<const float*>(&base));
+}
+
+// Attribute layouts for each kind of shading.
+struct Layouts {
+  int phong[10];    // eye position, normal, colour
+  int normal[3];
+  int unlit[4];
+  int gouraud_front[7];  // primary RGBA, secondary RGB
+  int gouraud_back[7];
+  Layouts() {
+    VertexOut v{};
+    for (int k = 0; k < 3; ++k) phong[k] = off(&v.eye[k], v);
+    for (int k = 0; k < 3; ++k) phong[3 + k] = off(&v.normal[k], v);
+    for (int k = 0; k < 4; ++k) phong[6 + k] = off(&v.color[k], v);
+    for (int k = 0; k < 3; ++k) normal[k] = off(&v.normal[k], v);
+    for (int k = 0; k < 4; ++k) unlit[k] = off(&v.color[k], v);
+    for (int k = 0; k < 4; ++k) gouraud_front[k] = off(&v.lit[k], v);
+    for (int k = 0; k < 3; ++k) gouraud_front[4 + k] = off(&v.lit_spec[k], v);
+    for (int k = 0; k < 4; ++k) gouraud_back[k] = off(&v.back_lit[k], v);
+    for (int k = 0; k < 3; ++k) gouraud_back[4 + k] = off(&v.back_lit_spec[k], v);
+  }
+};
+
+const Layouts& layouts() {
+  static const Layouts l;
+  return l;
+}
+
+// The shaded colour of batch point i: without separate specular all terms are summed,
+// then clamped; with it the primary colour is clamped first (texturing goes there) and
+// the specular added after. Debug outputs take one term instead, alpha 1.
+void combine(const ShadeScratch& k, int n, bool separate_specular, RenderOutput output,
+             const std::uint16_t* pixel, float (*color)[4]) {
+  const float(*term)[ShadeScratch::kCapacity] =
+      output == RenderOutput::kAmbient ? k.amb : (output == RenderOutput::kDiffuse ? k.dif : k.spe);
+  const bool single = output == RenderOutput::kAmbient || output == RenderOutput::kDiffuse ||
+                      output == RenderOutput::kSpecular;
+  for (int i = 0; i < n; ++i) {
+    float* rgba = color[pixel[i]];
+    if (single) {
+      for (int c = 0; c < 3; ++c) rgba[c] = clamp01(term[c][i]);
+      rgba[3] = 1.0f;
+      continue;
+    }
+    for (int c = 0; c < 3; ++c) {
+      const float primary = k.amb[c][i] + k.dif[c][i];
+      rgba[c] = separate_specular ? clamp01(clamp01(primary) + k.spe[c][i]) : clamp01(primary + k.spe[c][i]);
+    }
+    rgba[3] = clamp01(k.alpha[i]);
+  }
+}
+
+}  // namespace
+
+void run_tile(const TileJob& job, int tile, TileScratch& ts) {
+  const ColorTarget& target = job.target;
+  const int tx = tile % job.tiles_x, ty = tile / job.tiles_x;
+  const int x0 = tx * kTileSize, y0 = ty * kTileSize;
+  const int w = std::min(kTileSize, target.width - x0), h = std::min(kTileSize, target.height - y0);
+  load_tile(job, x0, y0, w, h, ts);
+
+  // Visibility: depth test every covered sample, remember the winning triangle.
+  for (int ci = 0; ci < job.chunk_count; ++ci) {
+    const ChunkView& chunk = job.chunks[ci];
+    const std::uint32_t begin = chunk.bin_offsets[tile], end = chunk.bin_offsets[tile + 1];
+    if (begin == end) continue;
+    const TileState& s = job.states[chunk.state];
+    const bool test = s.depth_test, write = s.depth_test && s.depth_write;
+    const CoverFn cover_fn = cover_for(s.depth_func);
+    for (std::uint32_t bi = begin; bi < end; ++bi) {
+      const std::uint16_t local = chunk.bin_items[bi];
+      const Record& r = chunk.records[local];
+      const std::uint32_t id = (static_cast<std::uint32_t>(ci) << 16) | local;
+      const int px0 = std::max(r.min_x, x0), px1 = std::min(r.max_x, x0 + w - 1);
+      const int py0 = std::max(r.min_y, y0), py1 = std::min(r.max_y, y0 + h - 1);
+      if (px0 > px1 || py0 > py1) continue;
+      const Edges e = edges_of(r);
+      const float inv_area = 1.0f / static_cast<float>(e.area);
+      const float dz1 = r.z[1] - r.z[0], dz2 = r.z[2] - r.z[0];
+      for (int py = py0; py <= py1; ++py) {
+        const int i = (py - y0) * kTileSize + (px0 - x0);
+        cover_fn(e, r, test, write, inv_area, dz1, dz2, px0, px1, py, ts.depth + i, ts.id + i, id);
+      }
+    }
+  }
+
+  // Shading: each visible pixel once, a run of same-triangle pixels in a row at a time.
+  // Per-pixel lighting is batched by state and side.
+  ShadeScratch& k = ts.shade;
+  const Layouts& lay = layouts();
+  int batch = 0;
+  std::uint32_t batch_state = 0;
+  bool batch_back = false;
+  auto flush = [&] {
+    if (batch == 0) return;
+    const TileState& s = job.states[batch_state];
+    ShadePoints pts;
+    pts.px = k.px;
+    pts.py = k.py;
+    pts.pz = k.pz;
+    pts.nx = k.nx;
+    pts.ny = k.ny;
+    pts.nz = k.nz;
+    for (int c = 0; c < 4; ++c) pts.color[c] = k.col[c];
+    pts.count = batch;
+    ShadeTerms terms;
+    for (int c = 0; c < 3; ++c) {
+      terms.ambient[c] = k.amb[c];
+      terms.diffuse[c] = k.dif[c];
+      terms.specular[c] = k.spe[c];
+    }
+    terms.alpha = k.alpha;
+    shade(*s.lighting, batch_back ? s.back : s.front, batch_back ? s.color_material_back : s.color_material_front,
+          pts, terms);
+    combine(k, batch, s.separate_specular, job.output, ts.batch_pixel, ts.color);
+    batch = 0;
+  };
+
+  Planes planes;
+  const Record* planes_for = nullptr;
+  const int* planes_layout = nullptr;
+  // Planes depend only on the record and the attributes: rows of the same triangle
+  // reuse them.
+  auto planes_of = [&](const Record& r, const int* layout, int count) {
+    if (planes_for != &r || planes_layout != layout) {
+      make_planes(r, x0, y0, layout, count, planes);
+      planes_for = &r;
+      planes_layout = layout;
+    }
+  };
+  float scratch[kMaxAttributes][kTileSize];
+  float* rows[kMaxAttributes];
+  for (int py = 0; py < h; ++py) {
+    int px = 0;
+    while (px < w) {
+      const int i0 = py * kTileSize;
+      const std::uint32_t id = ts.id[i0 + px];
+      int run_end = px + 1;
+      while (run_end < w && ts.id[i0 + run_end] == id) ++run_end;
+      const int n = run_end - px;
+      const int start = px;
+      px = run_end;
+      if (id == kNoTriangle) continue;
+      const ChunkView& chunk = job.chunks[id >> 16];
+      const Record& r = chunk.records[id & 0xFFFF];
+      const std::uint32_t state_index = chunk.state;
+      const TileState& s = job.states[state_index];
+      float(*out)[4] = ts.color + i0 + start;
+
+      if (job.output == RenderOutput::kDepth) {
+        for (int j = 0; j < n; ++j) {
+          const float d = ts.depth[i0 + start + j];
+          out[j][0] = out[j][1] = out[j][2] = d;
+          out[j][3] = 1.0f;
+        }
+        continue;
+      }
+      if (job.output == RenderOutput::kNormal) {
+        for (int a = 0; a < 3; ++a) rows[a] = scratch[a];
+        planes_of(r, lay.normal, 3);
+        eval_planes(planes, start, py, n, rows);
+        const float sign = r.back && s.two_sided ? -1.0f : 1.0f;
+        for (int j = 0; j < n; ++j) {
+          const float nx = scratch[0][j], ny = scratch[1][j], nz = scratch[2][j];
+          const float len2 = nx * nx + ny * ny + nz * nz;
+          const float inv = len2 > 0.0f ? sign / std::sqrt(len2) : 0.0f;
+          out[j][0] = nx * inv * 0.5f + 0.5f;
+          out[j][1] = ny * inv * 0.5f + 0.5f;
+          out[j][2] = nz * inv * 0.5f + 0.5f;
+          out[j][3] = 1.0f;
+        }
+        continue;
+      }
+      if (s.shading == ShadingMode::kFlat) {
+        float c[4];
+        for (int ch = 0; ch < 3; ++ch) c[ch] = clamp01(r.flat[ch] + r.flat_spec[ch]);
+        c[3] = clamp01(r.flat[3]);
+        for (int j = 0; j < n; ++j)
+          for (int ch = 0; ch < 4; ++ch) out[j][ch] = c[ch];
+        continue;
+      }
+      if (!s.lit) {
+        for (int a = 0; a < 4; ++a) rows[a] = scratch[a];
+        planes_of(r, lay.unlit, 4);
+        eval_planes(planes, start, py, n, rows);
+        const bool colour = job.output == RenderOutput::kColor;
+        for (int j = 0; j < n; ++j)
+          for (int ch = 0; ch < 4; ++ch) out[j][ch] = colour ? clamp01(scratch[ch][j]) : 0.0f;
+        continue;
+      }
+      const bool back = r.back && s.two_sided;
+      if (s.shading == ShadingMode::kGouraud) {
+        for (int a = 0; a < 7; ++a) rows[a] = scratch[a];
+        planes_of(r, back ? lay.gouraud_back : lay.gouraud_front, 7);
+        eval_planes(planes, start, py, n, rows);
+        for (int j = 0; j < n; ++j) {
+          for (int ch = 0; ch < 3; ++ch) out[j][ch] = clamp01(scratch[ch][j] + scratch[4 + ch][j]);
+          out[j][3] = clamp01(scratch[3][j]);
+        }
+        continue;
+      }
+      // Phong: interpolate position, normal and colour; renormalize; light per pixel.
+      planes_of(r, lay.phong, 10);
+      int done = 0;
+      while (done < n) {
+        if (batch > 0 && (batch_state != state_index || batch_back != back || batch == ShadeScratch::kCapacity))
+          flush();
+        batch_state = state_index;
+        batch_back = back;
+        const int m = std::min(n - done, ShadeScratch::kCapacity - batch);
+        float* dst[10] = {k.px + batch,     k.py + batch,     k.pz + batch,     k.nx + batch,
+                          k.ny + batch,     k.nz + batch,     k.col[0] + batch, k.col[1] + batch,
+                          k.col[2] + batch, k.col[3] + batch};
+        eval_planes(planes, start + done, py, m, dst);
+        const float sign = back ? -1.0f : 1.0f;
+        float* __restrict nxp = k.nx + batch;
+        float* __restrict nyp = k.ny + batch;
+        float* __restrict nzp = k.nz + batch;
+        for (int j = 0; j < m; ++j) {
+          const float len2 = nxp[j] * nxp[j] + nyp[j] * nyp[j] + nzp[j] * nzp[j];
+          const float inv = len2 > 0.0f ? sign / std::sqrt(len2) : 0.0f;
+          nxp[j] *= inv;
+          nyp[j] *= inv;
+          nzp[j] *= inv;
+        }
+        for (int j = 0; j < m; ++j) ts.batch_pixel[batch + j] = static_cast<std::uint16_t>(i0 + start + done + j);
+        batch += m;
+        done += m;
+      }
+    }
+  }
+  flush();
+  store_tile(job, x0, y0, w, h, ts);
+}
+
+}  // namespace softlight::raster::SOFTLIGHT_ISA
