@@ -71,6 +71,9 @@ enum class Primitive {
 struct DrawGeometry {
   Primitive primitive = Primitive::kTriangles;
   std::span<const Vec4> positions;
+  // Alternatively (x, y, z) with w = 1, when `positions` is empty.
+  std::span<const Vec3> positions3;
+  std::size_t vertex_count() const { return positions.empty() ? positions3.size() : positions.size(); }
   std::span<const Vec3> normals;
   std::span<const Vec4> colors;
   std::span<const Vec2> texcoords;

@@ -130,7 +130,7 @@ void run_vertices(const Frame& frame, const Draw& draw, int begin, int end, Vert
   for (int i = begin; i < end; ++i) {
     VertexOut& v = out[i - begin];
     std::memset(&v, 0, sizeof v);
-    Vec4 eye = draw.eye_from_model * g.positions[i];
+    Vec4 eye = draw.eye_from_model * (g.positions.empty() ? to_vec4(g.positions3[i], 1.0f) : g.positions[i]);
     Vec4 clip = frame.clip_from_eye * eye;
     v.clip[0] = clip.x;
     v.clip[1] = clip.y;
@@ -210,6 +210,7 @@ struct Chunk {
 };
 
 constexpr int kTrianglesPerChunk = 2048;
+constexpr unsigned kNonFinite = 0x80;  // outcode bit: a coordinate is NaN or infinite
 constexpr int kVerticesPerChunk = 1024;
 // A clipped triangle becomes at most 7 sub-triangles: 2048 * 7 < 2^16 records.
 constexpr std::uint32_t kMaxChunks = 1u << 16;
@@ -229,28 +230,52 @@ struct FlatColors {
   float front[4], front_spec[3], back[4], back_spec[3];
 };
 
-std::int64_t floor_div(std::int64_t a, std::int64_t b) {
-  std::int64_t q = a / b;
-  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
+
+// A vertex in window space: fixed-point raster position (y down), window depth, 1/w.
+struct ScreenVertex {
+  std::int32_t x, y;
+  float z, inv_w;
+};
+
+// Rounds half away from zero, like lround, without a library call.
+inline std::int32_t round_to_fixed(float v) {
+  return static_cast<std::int32_t>(v >= 0.0f ? v + 0.5f : v - 0.5f);
 }
+
+ScreenVertex to_screen(const SetupContext& ctx, const float* clip) {
+  ScreenVertex sv;
+  const float inv_w = 1.0f / clip[3];
+  const float nx = clip[0] * inv_w, ny = clip[1] * inv_w, nz = clip[2] * inv_w;
+  const float fx = ctx.vp_x + (nx + 1.0f) * 0.5f * ctx.vp_w;
+  const float y_up = ctx.vp_y + (ny + 1.0f) * 0.5f * ctx.vp_h;
+  const float fy = static_cast<float>(ctx.target_height) - y_up;
+  const Viewport& vp = ctx.frame->viewport;
+  sv.z = vp.depth_near + (vp.depth_far - vp.depth_near) * (nz + 1.0f) * 0.5f;
+  sv.inv_w = inv_w;
+  sv.x = round_to_fixed(fx * static_cast<float>(kOne));
+  sv.y = round_to_fixed(fy * static_cast<float>(kOne));
+  return sv;
+}
+
+void setup_screen_triangle(const SetupContext& ctx, const ScreenVertex* sv[3], const VertexOut* v[3],
+                           const FlatColors* flat, Chunk& chunk);
 
 void setup_triangle(const SetupContext& ctx, const VertexOut* a, const VertexOut* b,
                     const VertexOut* c, const FlatColors* flat, Chunk& chunk) {
   const VertexOut* v[3] = {a, b, c};
+  const ScreenVertex s[3] = {to_screen(ctx, a->clip), to_screen(ctx, b->clip), to_screen(ctx, c->clip)};
+  const ScreenVertex* sv[3] = {&s[0], &s[1], &s[2]};
+  setup_screen_triangle(ctx, sv, v, flat, chunk);
+}
+
+void setup_screen_triangle(const SetupContext& ctx, const ScreenVertex* sv[3], const VertexOut* v[3],
+                           const FlatColors* flat, Chunk& chunk) {
   Record r;
-  float fx[3], fy[3];
   for (int i = 0; i < 3; ++i) {
-    const float* clip = v[i]->clip;
-    float inv_w = 1.0f / clip[3];
-    float nx = clip[0] * inv_w, ny = clip[1] * inv_w, nz = clip[2] * inv_w;
-    fx[i] = ctx.vp_x + (nx + 1.0f) * 0.5f * ctx.vp_w;
-    float y_up = ctx.vp_y + (ny + 1.0f) * 0.5f * ctx.vp_h;
-    fy[i] = static_cast<float>(ctx.target_height) - y_up;
-    const Viewport& vp = ctx.frame->viewport;
-    r.z[i] = vp.depth_near + (vp.depth_far - vp.depth_near) * (nz + 1.0f) * 0.5f;
-    r.inv_w[i] = inv_w;
-    r.x[i] = static_cast<std::int32_t>(std::lround(fx[i] * static_cast<float>(kOne)));
-    r.y[i] = static_cast<std::int32_t>(std::lround(fy[i] * static_cast<float>(kOne)));
+    r.x[i] = sv[i]->x;
+    r.y[i] = sv[i]->y;
+    r.z[i] = sv[i]->z;
+    r.inv_w[i] = sv[i]->inv_w;
     r.v[i] = v[i];
   }
   // Twice the signed area in raster space (y down); GL's window space has y up, so a
@@ -274,11 +299,12 @@ void setup_triangle(const SetupContext& ctx, const VertexOut* a, const VertexOut
   std::int64_t max_x = std::max({r.x[0], r.x[1], r.x[2]});
   std::int64_t min_y = std::min({r.y[0], r.y[1], r.y[2]});
   std::int64_t max_y = std::max({r.y[0], r.y[1], r.y[2]});
-  // Pixel p's sample is at (p + 1/2): the first pixel with a sample >= min.
-  r.min_x = static_cast<std::int32_t>(std::max<std::int64_t>(floor_div(min_x - kHalf + kOne - 1, kOne), ctx.scissor_x0));
-  r.min_y = static_cast<std::int32_t>(std::max<std::int64_t>(floor_div(min_y - kHalf + kOne - 1, kOne), ctx.scissor_y0));
-  r.max_x = static_cast<std::int32_t>(std::min<std::int64_t>(floor_div(max_x - kHalf, kOne), ctx.scissor_x1 - 1));
-  r.max_y = static_cast<std::int32_t>(std::min<std::int64_t>(floor_div(max_y - kHalf, kOne), ctx.scissor_y1 - 1));
+  // Pixel p's sample is at (p + 1/2): the first pixel with a sample >= min. kOne is a
+  // power of two, so floor division is an arithmetic shift.
+  r.min_x = static_cast<std::int32_t>(std::max<std::int64_t>((min_x - kHalf + kOne - 1) >> kSubpixelBits, ctx.scissor_x0));
+  r.min_y = static_cast<std::int32_t>(std::max<std::int64_t>((min_y - kHalf + kOne - 1) >> kSubpixelBits, ctx.scissor_y0));
+  r.max_x = static_cast<std::int32_t>(std::min<std::int64_t>((max_x - kHalf) >> kSubpixelBits, ctx.scissor_x1 - 1));
+  r.max_y = static_cast<std::int32_t>(std::min<std::int64_t>((max_y - kHalf) >> kSubpixelBits, ctx.scissor_y1 - 1));
   if (r.min_x > r.max_x || r.min_y > r.max_y) return;
   if (flat) {
     const float* col = r.back && s.two_sided ? flat->back : flat->front;
@@ -492,6 +518,8 @@ struct Pipeline::Impl {
   std::vector<std::unique_ptr<TileScratch>> tile_scratch;
   std::vector<std::unique_ptr<ShadeScratch>> shade_scratch;
   std::vector<std::vector<VertexOut>> vertices;  // per draw
+  std::vector<std::vector<ScreenVertex>> screen;  // per draw: window positions of unclipped vertices
+  std::vector<std::vector<std::uint8_t>> codes;   // per draw: clip outcodes, kNonFinite
   std::vector<Chunk> chunks;
   std::vector<std::vector<FlatColors>> flat_scratch;
 
@@ -555,7 +583,7 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   for (const Draw& d : frame.draws) {
     if (d.state >= frame.states.size()) throw Error("draw refers to a missing state");
     const DrawGeometry& g = d.geometry;
-    const std::size_t nv = g.positions.size();
+    const std::size_t nv = g.vertex_count();
     if ((!g.normals.empty() && g.normals.size() != nv) || (!g.colors.empty() && g.colors.size() != nv) ||
         (!g.texcoords.empty() && g.texcoords.size() != nv) || g.indices.size() % vertices_per(g.primitive) != 0)
       throw Error("draw has inconsistent vertex attributes");
@@ -563,15 +591,41 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
       if (i >= nv) throw Error("draw index out of range");
   }
 
-  // 1. Vertex stage, in chunks of vertices across all draws.
+  SetupContext ctx;
+  ctx.frame = &frame;
+  ctx.target_width = target.width;
+  ctx.target_height = target.height;
+  const Viewport& vp = frame.viewport;
+  const int vw = vp.width > 0 ? vp.width : target.width;
+  const int vh = vp.height > 0 ? vp.height : target.height;
+  ctx.vp_x = static_cast<float>(vp.x);
+  ctx.vp_y = static_cast<float>(vp.y);
+  ctx.vp_w = static_cast<float>(vw);
+  ctx.vp_h = static_cast<float>(vh);
+  // Scissor to the viewport, in raster space (y down).
+  ctx.scissor_x0 = std::clamp(vp.x, 0, target.width);
+  ctx.scissor_x1 = std::clamp(vp.x + vw, 0, target.width);
+  ctx.scissor_y0 = std::clamp(target.height - (vp.y + vh), 0, target.height);
+  ctx.scissor_y1 = std::clamp(target.height - vp.y, 0, target.height);
+  ctx.tiles_x = (target.width + kTileSize - 1) / kTileSize;
+  const ClipPlanes planes =
+      make_clip_planes(1.0f + 2.0f * kGuardBandPixels / ctx.vp_w, 1.0f + 2.0f * kGuardBandPixels / ctx.vp_h);
+
+  // 1. Vertex stage, in chunks of vertices across all draws. Vertices inside every
+  // clip plane also get their window position here, once, rather than once per
+  // triangle that uses them.
   vertices.resize(frame.draws.size());
+  screen.resize(frame.draws.size());
+  codes.resize(frame.draws.size());
   struct VertexJob {
     int draw, begin, end;
   };
   std::vector<VertexJob> vjobs;
   for (std::size_t d = 0; d < frame.draws.size(); ++d) {
-    const int nv = static_cast<int>(frame.draws[d].geometry.positions.size());
+    const int nv = static_cast<int>(frame.draws[d].geometry.vertex_count());
     vertices[d].resize(nv);
+    screen[d].resize(nv);
+    codes[d].resize(nv);
     for (int b = 0; b < nv; b += kVerticesPerChunk)
       vjobs.push_back({static_cast<int>(d), b, std::min(nv, b + kVerticesPerChunk)});
   }
@@ -579,6 +633,14 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
     const VertexJob& job = vjobs[j];
     run_vertices(frame, frame.draws[job.draw], job.begin, job.end, vertices[job.draw].data() + job.begin,
                  *shade_scratch[worker]);
+    const VertexOut* v = vertices[job.draw].data();
+    for (int i = job.begin; i < job.end; ++i) {
+      bool finite = true;
+      for (float f : v[i].clip) finite = finite && std::isfinite(f);
+      const unsigned code = finite ? outcode(planes, v[i].clip) : kNonFinite;
+      codes[job.draw][i] = static_cast<std::uint8_t>(code);
+      if (code == 0) screen[job.draw][i] = to_screen(ctx, v[i].clip);
+    }
   });
 
   // 2. Clipping, setup and binning, in chunks of triangles.
@@ -603,26 +665,6 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
       }
     }
   }
-
-  SetupContext ctx;
-  ctx.frame = &frame;
-  ctx.target_width = target.width;
-  ctx.target_height = target.height;
-  const Viewport& vp = frame.viewport;
-  const int vw = vp.width > 0 ? vp.width : target.width;
-  const int vh = vp.height > 0 ? vp.height : target.height;
-  ctx.vp_x = static_cast<float>(vp.x);
-  ctx.vp_y = static_cast<float>(vp.y);
-  ctx.vp_w = static_cast<float>(vw);
-  ctx.vp_h = static_cast<float>(vh);
-  // Scissor to the viewport, in raster space (y down).
-  ctx.scissor_x0 = std::clamp(vp.x, 0, target.width);
-  ctx.scissor_x1 = std::clamp(vp.x + vw, 0, target.width);
-  ctx.scissor_y0 = std::clamp(target.height - (vp.y + vh), 0, target.height);
-  ctx.scissor_y1 = std::clamp(target.height - vp.y, 0, target.height);
-  ctx.tiles_x = (target.width + kTileSize - 1) / kTileSize;
-  const ClipPlanes planes =
-      make_clip_planes(1.0f + 2.0f * kGuardBandPixels / ctx.vp_w, 1.0f + 2.0f * kGuardBandPixels / ctx.vp_h);
 
   pool.parallel_for(static_cast<int>(chunks.size()), [&](int ci, int worker) {
     Chunk& chunk = chunks[ci];
@@ -655,8 +697,25 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
         clip_and_setup(local, planes, ca | cb | cc, a, b, c, fc, chunk);
     };
     const int n_verts = vertices_per(prim);
+    const std::uint8_t* code = codes[chunk.draw].data();
+    const ScreenVertex* sv = screen[chunk.draw].data();
     for (int t = 0; t < chunk.count; ++t) {
       const std::uint32_t* prim_idx = &idx[n_verts * (chunk.first + t)];
+      if (prim == Primitive::kTriangles) {
+        // Fast path: all three inside every plane, window positions already known.
+        const std::uint32_t i0 = prim_idx[0], i1 = prim_idx[1], i2 = prim_idx[2];
+        const unsigned any = code[i0] | code[i1] | code[i2];
+        if (any & kNonFinite) continue;
+        const FlatColors* fc = is_flat ? &flat[t] : nullptr;
+        const VertexOut* v[3] = {&verts[i0], &verts[i1], &verts[i2]};
+        if (any == 0) {
+          const ScreenVertex* s3[3] = {&sv[i0], &sv[i1], &sv[i2]};
+          setup_screen_triangle(local, s3, v, fc, chunk);
+        } else if ((code[i0] & code[i1] & code[i2]) == 0) {
+          clip_and_setup(local, planes, any, v[0], v[1], v[2], fc, chunk);
+        }
+        continue;
+      }
       const VertexOut* v[3] = {};
       bool finite = true;
       for (int k = 0; k < n_verts; ++k) {

@@ -447,21 +447,33 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
   };
   float scratch[kMaxAttributes][kTileSize];
   float* rows[kMaxAttributes];
-  for (int py = 0; py < h; ++py) {
-    int px = 0;
-    while (px < w) {
+  // Shade triangle by triangle, in submission order, over the pixels each one won: the
+  // interpolation planes are made once per triangle and tile. The order does not change
+  // any value (each pixel is computed on its own), so images stay bit-identical.
+  for (int ci = 0; ci < job.chunk_count; ++ci) {
+    const ChunkView& chunk = job.chunks[ci];
+    const std::uint32_t begin = chunk.bin_offsets[tile], end = chunk.bin_offsets[tile + 1];
+    const std::uint32_t state_index = chunk.state;
+    const TileState& s = job.states[state_index];
+    for (std::uint32_t bi = begin; bi < end; ++bi) {
+    const std::uint16_t local = chunk.bin_items[bi];
+    const Record& r = chunk.records[local];
+    const std::uint32_t id = (static_cast<std::uint32_t>(ci) << 16) | local;
+    const int rx0 = std::max(r.min_x, x0) - x0, rx1 = std::min(r.max_x, x0 + w - 1) - x0;
+    const int ry0 = std::max(r.min_y, y0) - y0, ry1 = std::min(r.max_y, y0 + h - 1) - y0;
+    for (int py = ry0; py <= ry1; ++py) {
+    int px = rx0;
+    while (px <= rx1) {
       const int i0 = py * kTileSize;
-      const std::uint32_t id = ts.id[i0 + px];
+      if (ts.id[i0 + px] != id) {
+        ++px;
+        continue;
+      }
       int run_end = px + 1;
-      while (run_end < w && ts.id[i0 + run_end] == id) ++run_end;
+      while (run_end <= rx1 && ts.id[i0 + run_end] == id) ++run_end;
       const int n = run_end - px;
       const int start = px;
       px = run_end;
-      if (id == kNoTriangle) continue;
-      const ChunkView& chunk = job.chunks[id >> 16];
-      const Record& r = chunk.records[id & 0xFFFF];
-      const std::uint32_t state_index = chunk.state;
-      const TileState& s = job.states[state_index];
       float(*out)[4] = ts.color + i0 + start;
 
       if (job.output == RenderOutput::kDepth) {
@@ -544,6 +556,8 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
         batch += m;
         done += m;
       }
+    }
+    }
     }
   }
   flush();
