@@ -1,7 +1,5 @@
 #include "raster/pipeline.hpp"
 
-#include "raster/pipeline_internal.hpp"
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -10,6 +8,7 @@
 #include <string>
 
 #include "core/thread_pool.hpp"
+#include "raster/pipeline_internal.hpp"
 #include "softlight/error.hpp"
 
 namespace softlight {
@@ -58,10 +57,10 @@ ShadeTerms terms_of(ShadeScratch& k) {
 // outputs keep one term, alpha 1.
 void vertex_colors(const ShadeScratch& k, int i, bool separate_specular, RenderOutput output, float* primary,
                    float* secondary) {
-  const float(*term)[ShadeScratch::kCapacity] = output == RenderOutput::kAmbient
-                                                    ? k.amb
-                                                    : (output == RenderOutput::kDiffuse ? k.dif : k.spe);
-  if (output == RenderOutput::kAmbient || output == RenderOutput::kDiffuse || output == RenderOutput::kSpecular) {
+  const float(*term)[ShadeScratch::kCapacity] =
+      output == RenderOutput::kAmbient ? k.amb : (output == RenderOutput::kDiffuse ? k.dif : k.spe);
+  if (output == RenderOutput::kAmbient || output == RenderOutput::kDiffuse ||
+      output == RenderOutput::kSpecular) {
     for (int c = 0; c < 3; ++c) {
       primary[c] = clamp01(term[c][i]);
       secondary[c] = 0.0f;
@@ -90,8 +89,8 @@ bool flat_at_vertex(const DrawState& s, Primitive p) {
 }
 
 bool needs_vertex_lighting(const DrawState& s, Primitive p) {
-  return s.lit && (s.shading == ShadingMode::kGouraud ||
-                   (s.shading == ShadingMode::kFlat && flat_at_vertex(s, p)));
+  return s.lit &&
+         (s.shading == ShadingMode::kGouraud || (s.shading == ShadingMode::kFlat && flat_at_vertex(s, p)));
 }
 
 // Lights vertices [begin, end) of `out` (positions and normals already filled).
@@ -111,7 +110,8 @@ void light_vertices(const DrawState& s, RenderOutput output, VertexOut* out, int
         k.nz[i] = sign * v.normal[2];
         for (int c = 0; c < 4; ++c) k.col[c][i] = v.color[c];
       }
-      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), points_of(k, n), terms_of(k));
+      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), points_of(k, n),
+            terms_of(k));
       for (int i = 0; i < n; ++i) {
         VertexOut& v = out[base + i];
         if (side == 0)
@@ -230,7 +230,6 @@ struct FlatColors {
   float front[4], front_spec[3], back[4], back_spec[3];
 };
 
-
 // A vertex in window space: fixed-point raster position (y down), window depth, 1/w.
 struct ScreenVertex {
   std::int32_t x, y;
@@ -260,8 +259,8 @@ ScreenVertex to_screen(const SetupContext& ctx, const float* clip) {
 void setup_screen_triangle(const SetupContext& ctx, const ScreenVertex* sv[3], const VertexOut* v[3],
                            const FlatColors* flat, Chunk& chunk);
 
-void setup_triangle(const SetupContext& ctx, const VertexOut* a, const VertexOut* b,
-                    const VertexOut* c, const FlatColors* flat, Chunk& chunk) {
+void setup_triangle(const SetupContext& ctx, const VertexOut* a, const VertexOut* b, const VertexOut* c,
+                    const FlatColors* flat, Chunk& chunk) {
   const VertexOut* v[3] = {a, b, c};
   const ScreenVertex s[3] = {to_screen(ctx, a->clip), to_screen(ctx, b->clip), to_screen(ctx, c->clip)};
   const ScreenVertex* sv[3] = {&s[0], &s[1], &s[2]};
@@ -301,10 +300,14 @@ void setup_screen_triangle(const SetupContext& ctx, const ScreenVertex* sv[3], c
   std::int64_t max_y = std::max({r.y[0], r.y[1], r.y[2]});
   // Pixel p's sample is at (p + 1/2): the first pixel with a sample >= min. kOne is a
   // power of two, so floor division is an arithmetic shift.
-  r.min_x = static_cast<std::int32_t>(std::max<std::int64_t>((min_x - kHalf + kOne - 1) >> kSubpixelBits, ctx.scissor_x0));
-  r.min_y = static_cast<std::int32_t>(std::max<std::int64_t>((min_y - kHalf + kOne - 1) >> kSubpixelBits, ctx.scissor_y0));
-  r.max_x = static_cast<std::int32_t>(std::min<std::int64_t>((max_x - kHalf) >> kSubpixelBits, ctx.scissor_x1 - 1));
-  r.max_y = static_cast<std::int32_t>(std::min<std::int64_t>((max_y - kHalf) >> kSubpixelBits, ctx.scissor_y1 - 1));
+  r.min_x = static_cast<std::int32_t>(
+      std::max<std::int64_t>((min_x - kHalf + kOne - 1) >> kSubpixelBits, ctx.scissor_x0));
+  r.min_y = static_cast<std::int32_t>(
+      std::max<std::int64_t>((min_y - kHalf + kOne - 1) >> kSubpixelBits, ctx.scissor_y0));
+  r.max_x =
+      static_cast<std::int32_t>(std::min<std::int64_t>((max_x - kHalf) >> kSubpixelBits, ctx.scissor_x1 - 1));
+  r.max_y =
+      static_cast<std::int32_t>(std::min<std::int64_t>((max_y - kHalf) >> kSubpixelBits, ctx.scissor_y1 - 1));
   if (r.min_x > r.max_x || r.min_y > r.max_y) return;
   if (flat) {
     const float* col = r.back && s.two_sided ? flat->back : flat->front;
@@ -317,8 +320,8 @@ void setup_screen_triangle(const SetupContext& ctx, const ScreenVertex* sv[3], c
 
 // Clips a triangle that crosses planes `planes_hit` and sets up the pieces.
 void clip_and_setup(const SetupContext& ctx, const ClipPlanes& planes, unsigned planes_hit,
-                    const VertexOut* a, const VertexOut* b, const VertexOut* c,
-                    const FlatColors* flat, Chunk& chunk) {
+                    const VertexOut* a, const VertexOut* b, const VertexOut* c, const FlatColors* flat,
+                    Chunk& chunk) {
   // Sutherland-Hodgman on a polygon of at most 3 + 7 vertices.
   const VertexOut* poly[2][12];
   int count = 3;
@@ -358,8 +361,8 @@ void clip_and_setup(const SetupContext& ctx, const ClipPlanes& planes, unsigned 
 
 // Lights the flat faces of a chunk: once per triangle, at the centroid with the
 // geometric face normal, or by taking the provoking vertex's lit colours.
-void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, const VertexOut* verts,
-                 int first, int count, std::vector<FlatColors>& out, ShadeScratch& k) {
+void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, const VertexOut* verts, int first,
+                 int count, std::vector<FlatColors>& out, ShadeScratch& k) {
   out.resize(count);
   const auto& idx = draw.geometry.indices;
   const int n_verts = vertices_per(draw.geometry.primitive);
@@ -410,7 +413,8 @@ void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, cons
         k.nz[i] = normal.z;
         for (int c = 0; c < 4; ++c) k.col[c][i] = (v0.color[c] + v1.color[c] + v2.color[c]) * (1.0f / 3.0f);
       }
-      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), points_of(k, n), terms_of(k));
+      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), points_of(k, n),
+            terms_of(k));
       for (int i = 0; i < n; ++i) {
         FlatColors& f = out[base + i];
         if (side == 0)
@@ -498,8 +502,7 @@ void bin_chunk(const SetupContext& ctx, Chunk& chunk) {
     for (int ty = r.min_y / kTileSize; ty <= r.max_y / kTileSize; ++ty)
       for (int tx = r.min_x / kTileSize; tx <= r.max_x / kTileSize; ++tx)
         ++chunk.bin_offsets[ty * tiles_x + tx + 1];
-  for (std::size_t i = 1; i < chunk.bin_offsets.size(); ++i)
-    chunk.bin_offsets[i] += chunk.bin_offsets[i - 1];
+  for (std::size_t i = 1; i < chunk.bin_offsets.size(); ++i) chunk.bin_offsets[i] += chunk.bin_offsets[i - 1];
   chunk.bin_items.resize(chunk.bin_offsets.back());
   std::vector<std::uint32_t> fill(chunk.bin_offsets.begin(), chunk.bin_offsets.end() - 1);
   for (std::size_t i = 0; i < chunk.records.size(); ++i) {
@@ -517,7 +520,7 @@ struct Pipeline::Impl {
   ThreadPool pool;
   std::vector<std::unique_ptr<TileScratch>> tile_scratch;
   std::vector<std::unique_ptr<ShadeScratch>> shade_scratch;
-  std::vector<std::vector<VertexOut>> vertices;  // per draw
+  std::vector<std::vector<VertexOut>> vertices;   // per draw
   std::vector<std::vector<ScreenVertex>> screen;  // per draw: window positions of unclipped vertices
   std::vector<std::vector<std::uint8_t>> codes;   // per draw: clip outcodes, kNonFinite
   std::vector<Chunk> chunks;
@@ -570,8 +573,7 @@ TileState tile_state_of(const DrawState& s) {
 }  // namespace
 
 void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float* depth) {
-  if (target.width < 1 || target.height < 1 || target.width > kMaxImageSide ||
-      target.height > kMaxImageSide)
+  if (target.width < 1 || target.height < 1 || target.width > kMaxImageSide || target.height > kMaxImageSide)
     throw LimitError("render target size is outside 1.." + std::to_string(kMaxImageSide));
   const int threads = pool.size();
   while (static_cast<int>(shade_scratch.size()) < threads)
@@ -585,7 +587,8 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
     const DrawGeometry& g = d.geometry;
     const std::size_t nv = g.vertex_count();
     if ((!g.normals.empty() && g.normals.size() != nv) || (!g.colors.empty() && g.colors.size() != nv) ||
-        (!g.texcoords.empty() && g.texcoords.size() != nv) || g.indices.size() % vertices_per(g.primitive) != 0)
+        (!g.texcoords.empty() && g.texcoords.size() != nv) ||
+        g.indices.size() % vertices_per(g.primitive) != 0)
       throw Error("draw has inconsistent vertex attributes");
     for (std::uint32_t i : g.indices)
       if (i >= nv) throw Error("draw index out of range");
@@ -677,7 +680,8 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
     std::vector<FlatColors>& flat = flat_scratch[worker];
     const bool is_flat = local.state->shading == ShadingMode::kFlat;
     if (is_flat)
-      flat_colors(*local.state, frame.output, draw, verts, chunk.first, chunk.count, flat, *shade_scratch[worker]);
+      flat_colors(*local.state, frame.output, draw, verts, chunk.first, chunk.count, flat,
+                  *shade_scratch[worker]);
     const auto& idx = draw.geometry.indices;
     const Primitive prim = draw.geometry.primitive;
     local.polygon = prim == Primitive::kTriangles;
@@ -727,13 +731,11 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
       if (prim == Primitive::kTriangles)
         emit(v[0], v[1], v[2], fc);
       else if (prim == Primitive::kLines)
-        expand_line(local, *v[0], *v[1], chunk, [&](const VertexOut* a, const VertexOut* b, const VertexOut* c) {
-          emit(a, b, c, fc);
-        });
+        expand_line(local, *v[0], *v[1], chunk,
+                    [&](const VertexOut* a, const VertexOut* b, const VertexOut* c) { emit(a, b, c, fc); });
       else
-        expand_point(local, *v[0], chunk, [&](const VertexOut* a, const VertexOut* b, const VertexOut* c) {
-          emit(a, b, c, fc);
-        });
+        expand_point(local, *v[0], chunk,
+                     [&](const VertexOut* a, const VertexOut* b, const VertexOut* c) { emit(a, b, c, fc); });
     }
     bin_chunk(local, chunk);
   });
@@ -744,8 +746,8 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   chunk_views.clear();
   for (const Chunk& ch : chunks) {
     if (ch.records.empty()) continue;
-    chunk_views.push_back({ch.records.data(), ch.bin_offsets.data(), ch.bin_items.data(),
-                           frame.draws[ch.draw].state});
+    chunk_views.push_back(
+        {ch.records.data(), ch.bin_offsets.data(), ch.bin_items.data(), frame.draws[ch.draw].state});
   }
   TileJob job;
   job.states = tile_states.data();

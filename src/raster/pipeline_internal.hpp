@@ -18,12 +18,12 @@ namespace softlight::raster {
 // Vertex stage output: plain floats, so clipping can interpolate it as an array.
 struct VertexOut {
   float clip[4];
-  float eye[3];        // eye-space position (divided by w)
-  float normal[3];     // eye-space normal (normalized if the state asks)
-  float color[4];      // the vertex colour as given (unlit drawing, colour material)
-  float lit[4];        // Gouraud / provoking vertex: front colour, clamped (primary)
-  float lit_spec[3];   // front secondary colour (separate specular), clamped
-  float back_lit[4];   // the same for back faces under two-sided lighting
+  float eye[3];       // eye-space position (divided by w)
+  float normal[3];    // eye-space normal (normalized if the state asks)
+  float color[4];     // the vertex colour as given (unlit drawing, colour material)
+  float lit[4];       // Gouraud / provoking vertex: front colour, clamped (primary)
+  float lit_spec[3];  // front secondary colour (separate specular), clamped
+  float back_lit[4];  // the same for back faces under two-sided lighting
   float back_lit_spec[3];
   float uv[2];
 };
@@ -36,7 +36,7 @@ struct Record {
   float z[3];               // window depth
   float inv_w[3];           // 1 / clip w
   const VertexOut* v[3];
-  float flat[4];            // flat shading: the face's colour (front or back as it faces)
+  float flat[4];  // flat shading: the face's colour (front or back as it faces)
   float flat_spec[3];
   std::int32_t min_x, min_y, max_x, max_y;  // pixels whose centres may be covered
   bool back;
@@ -99,8 +99,8 @@ struct TileScratch {
 
 using TileFn = void (*)(const TileJob& job, int tile, TileScratch& scratch);
 
-#define SOFTLIGHT_DECLARE_TILE_KERNEL(isa) \
-  namespace isa {                         \
+#define SOFTLIGHT_DECLARE_TILE_KERNEL(isa)                           \
+  namespace isa {                                                    \
   void run_tile(const TileJob& job, int tile, TileScratch& scratch); \
   }
 SOFTLIGHT_DECLARE_TILE_KERNEL(generic)

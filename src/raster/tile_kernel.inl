@@ -96,14 +96,22 @@ using CoverFn = void (*)(const Edges&, const Record&, bool, bool, float, float, 
 
 CoverFn cover_for(DepthTest f) {
   switch (f) {
-    case DepthTest::kNever: return cover<DepthTest::kNever>;
-    case DepthTest::kLess: return cover<DepthTest::kLess>;
-    case DepthTest::kEqual: return cover<DepthTest::kEqual>;
-    case DepthTest::kLessEqual: return cover<DepthTest::kLessEqual>;
-    case DepthTest::kGreater: return cover<DepthTest::kGreater>;
-    case DepthTest::kNotEqual: return cover<DepthTest::kNotEqual>;
-    case DepthTest::kGreaterEqual: return cover<DepthTest::kGreaterEqual>;
-    case DepthTest::kAlways: return cover<DepthTest::kAlways>;
+    case DepthTest::kNever:
+      return cover<DepthTest::kNever>;
+    case DepthTest::kLess:
+      return cover<DepthTest::kLess>;
+    case DepthTest::kEqual:
+      return cover<DepthTest::kEqual>;
+    case DepthTest::kLessEqual:
+      return cover<DepthTest::kLessEqual>;
+    case DepthTest::kGreater:
+      return cover<DepthTest::kGreater>;
+    case DepthTest::kNotEqual:
+      return cover<DepthTest::kNotEqual>;
+    case DepthTest::kGreaterEqual:
+      return cover<DepthTest::kGreaterEqual>;
+    case DepthTest::kAlways:
+      return cover<DepthTest::kAlways>;
   }
   return cover<DepthTest::kAlways>;
 }
@@ -186,7 +194,8 @@ void store_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& t
   if (t.gamma == Gamma::kSrgb) {
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
-        for (int k = 0; k < 3; ++k) ts.color[y * kTileSize + x][k] = srgb_encode(ts.color[y * kTileSize + x][k]);
+        for (int k = 0; k < 3; ++k)
+          ts.color[y * kTileSize + x][k] = srgb_encode(ts.color[y * kTileSize + x][k]);
   }
   for (int y = 0; y < h; ++y) {
     std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
@@ -319,7 +328,7 @@ int off(const float* member, const VertexOut& base) {
 
 // Attribute layouts for each kind of shading.
 struct Layouts {
-  int phong[10];    // eye position, normal, colour
+  int phong[10];  // eye position, normal, colour
   int normal[3];
   int unlit[4];
   int gouraud_front[7];  // primary RGBA, secondary RGB
@@ -427,8 +436,8 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
       terms.specular[c] = k.spe[c];
     }
     terms.alpha = k.alpha;
-    shade(*s.lighting, batch_back ? s.back : s.front, batch_back ? s.color_material_back : s.color_material_front,
-          pts, terms);
+    shade(*s.lighting, batch_back ? s.back : s.front,
+          batch_back ? s.color_material_back : s.color_material_front, pts, terms);
     combine(k, batch, s.separate_specular, job.output, ts.batch_pixel, ts.color);
     batch = 0;
   };
@@ -456,108 +465,110 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
     const std::uint32_t state_index = chunk.state;
     const TileState& s = job.states[state_index];
     for (std::uint32_t bi = begin; bi < end; ++bi) {
-    const std::uint16_t local = chunk.bin_items[bi];
-    const Record& r = chunk.records[local];
-    const std::uint32_t id = (static_cast<std::uint32_t>(ci) << 16) | local;
-    const int rx0 = std::max(r.min_x, x0) - x0, rx1 = std::min(r.max_x, x0 + w - 1) - x0;
-    const int ry0 = std::max(r.min_y, y0) - y0, ry1 = std::min(r.max_y, y0 + h - 1) - y0;
-    for (int py = ry0; py <= ry1; ++py) {
-    int px = rx0;
-    while (px <= rx1) {
-      const int i0 = py * kTileSize;
-      if (ts.id[i0 + px] != id) {
-        ++px;
-        continue;
-      }
-      int run_end = px + 1;
-      while (run_end <= rx1 && ts.id[i0 + run_end] == id) ++run_end;
-      const int n = run_end - px;
-      const int start = px;
-      px = run_end;
-      float(*out)[4] = ts.color + i0 + start;
+      const std::uint16_t local = chunk.bin_items[bi];
+      const Record& r = chunk.records[local];
+      const std::uint32_t id = (static_cast<std::uint32_t>(ci) << 16) | local;
+      const int rx0 = std::max(r.min_x, x0) - x0, rx1 = std::min(r.max_x, x0 + w - 1) - x0;
+      const int ry0 = std::max(r.min_y, y0) - y0, ry1 = std::min(r.max_y, y0 + h - 1) - y0;
+      for (int py = ry0; py <= ry1; ++py) {
+        int px = rx0;
+        while (px <= rx1) {
+          const int i0 = py * kTileSize;
+          if (ts.id[i0 + px] != id) {
+            ++px;
+            continue;
+          }
+          int run_end = px + 1;
+          while (run_end <= rx1 && ts.id[i0 + run_end] == id) ++run_end;
+          const int n = run_end - px;
+          const int start = px;
+          px = run_end;
+          float(*out)[4] = ts.color + i0 + start;
 
-      if (job.output == RenderOutput::kDepth) {
-        for (int j = 0; j < n; ++j) {
-          const float d = ts.depth[i0 + start + j];
-          out[j][0] = out[j][1] = out[j][2] = d;
-          out[j][3] = 1.0f;
+          if (job.output == RenderOutput::kDepth) {
+            for (int j = 0; j < n; ++j) {
+              const float d = ts.depth[i0 + start + j];
+              out[j][0] = out[j][1] = out[j][2] = d;
+              out[j][3] = 1.0f;
+            }
+            continue;
+          }
+          if (job.output == RenderOutput::kNormal) {
+            for (int a = 0; a < 3; ++a) rows[a] = scratch[a];
+            planes_of(r, lay.normal, 3);
+            eval_planes(planes, start, py, n, rows);
+            const float sign = r.back && s.two_sided ? -1.0f : 1.0f;
+            for (int j = 0; j < n; ++j) {
+              const float nx = scratch[0][j], ny = scratch[1][j], nz = scratch[2][j];
+              const float len2 = nx * nx + ny * ny + nz * nz;
+              const float inv = len2 > 0.0f ? sign / std::sqrt(len2) : 0.0f;
+              out[j][0] = nx * inv * 0.5f + 0.5f;
+              out[j][1] = ny * inv * 0.5f + 0.5f;
+              out[j][2] = nz * inv * 0.5f + 0.5f;
+              out[j][3] = 1.0f;
+            }
+            continue;
+          }
+          if (s.shading == ShadingMode::kFlat) {
+            float c[4];
+            for (int ch = 0; ch < 3; ++ch) c[ch] = clamp01(r.flat[ch] + r.flat_spec[ch]);
+            c[3] = clamp01(r.flat[3]);
+            for (int j = 0; j < n; ++j)
+              for (int ch = 0; ch < 4; ++ch) out[j][ch] = c[ch];
+            continue;
+          }
+          if (!s.lit) {
+            for (int a = 0; a < 4; ++a) rows[a] = scratch[a];
+            planes_of(r, lay.unlit, 4);
+            eval_planes(planes, start, py, n, rows);
+            const bool colour = job.output == RenderOutput::kColor;
+            for (int j = 0; j < n; ++j)
+              for (int ch = 0; ch < 4; ++ch) out[j][ch] = colour ? clamp01(scratch[ch][j]) : 0.0f;
+            continue;
+          }
+          const bool back = r.back && s.two_sided;
+          if (s.shading == ShadingMode::kGouraud) {
+            for (int a = 0; a < 7; ++a) rows[a] = scratch[a];
+            planes_of(r, back ? lay.gouraud_back : lay.gouraud_front, 7);
+            eval_planes(planes, start, py, n, rows);
+            for (int j = 0; j < n; ++j) {
+              for (int ch = 0; ch < 3; ++ch) out[j][ch] = clamp01(scratch[ch][j] + scratch[4 + ch][j]);
+              out[j][3] = clamp01(scratch[3][j]);
+            }
+            continue;
+          }
+          // Phong: interpolate position, normal and colour; renormalize; light per pixel.
+          planes_of(r, lay.phong, 10);
+          int done = 0;
+          while (done < n) {
+            if (batch > 0 &&
+                (batch_state != state_index || batch_back != back || batch == ShadeScratch::kCapacity))
+              flush();
+            batch_state = state_index;
+            batch_back = back;
+            const int m = std::min(n - done, ShadeScratch::kCapacity - batch);
+            float* dst[10] = {k.px + batch,     k.py + batch,    k.pz + batch,     k.nx + batch,
+                              k.ny + batch,     k.nz + batch,    k.col[0] + batch, k.col[1] + batch,
+                              k.col[2] + batch, k.col[3] + batch};
+            eval_planes(planes, start + done, py, m, dst);
+            const float sign = back ? -1.0f : 1.0f;
+            float* __restrict nxp = k.nx + batch;
+            float* __restrict nyp = k.ny + batch;
+            float* __restrict nzp = k.nz + batch;
+            for (int j = 0; j < m; ++j) {
+              const float len2 = nxp[j] * nxp[j] + nyp[j] * nyp[j] + nzp[j] * nzp[j];
+              const float inv = len2 > 0.0f ? sign / std::sqrt(len2) : 0.0f;
+              nxp[j] *= inv;
+              nyp[j] *= inv;
+              nzp[j] *= inv;
+            }
+            for (int j = 0; j < m; ++j)
+              ts.batch_pixel[batch + j] = static_cast<std::uint16_t>(i0 + start + done + j);
+            batch += m;
+            done += m;
+          }
         }
-        continue;
       }
-      if (job.output == RenderOutput::kNormal) {
-        for (int a = 0; a < 3; ++a) rows[a] = scratch[a];
-        planes_of(r, lay.normal, 3);
-        eval_planes(planes, start, py, n, rows);
-        const float sign = r.back && s.two_sided ? -1.0f : 1.0f;
-        for (int j = 0; j < n; ++j) {
-          const float nx = scratch[0][j], ny = scratch[1][j], nz = scratch[2][j];
-          const float len2 = nx * nx + ny * ny + nz * nz;
-          const float inv = len2 > 0.0f ? sign / std::sqrt(len2) : 0.0f;
-          out[j][0] = nx * inv * 0.5f + 0.5f;
-          out[j][1] = ny * inv * 0.5f + 0.5f;
-          out[j][2] = nz * inv * 0.5f + 0.5f;
-          out[j][3] = 1.0f;
-        }
-        continue;
-      }
-      if (s.shading == ShadingMode::kFlat) {
-        float c[4];
-        for (int ch = 0; ch < 3; ++ch) c[ch] = clamp01(r.flat[ch] + r.flat_spec[ch]);
-        c[3] = clamp01(r.flat[3]);
-        for (int j = 0; j < n; ++j)
-          for (int ch = 0; ch < 4; ++ch) out[j][ch] = c[ch];
-        continue;
-      }
-      if (!s.lit) {
-        for (int a = 0; a < 4; ++a) rows[a] = scratch[a];
-        planes_of(r, lay.unlit, 4);
-        eval_planes(planes, start, py, n, rows);
-        const bool colour = job.output == RenderOutput::kColor;
-        for (int j = 0; j < n; ++j)
-          for (int ch = 0; ch < 4; ++ch) out[j][ch] = colour ? clamp01(scratch[ch][j]) : 0.0f;
-        continue;
-      }
-      const bool back = r.back && s.two_sided;
-      if (s.shading == ShadingMode::kGouraud) {
-        for (int a = 0; a < 7; ++a) rows[a] = scratch[a];
-        planes_of(r, back ? lay.gouraud_back : lay.gouraud_front, 7);
-        eval_planes(planes, start, py, n, rows);
-        for (int j = 0; j < n; ++j) {
-          for (int ch = 0; ch < 3; ++ch) out[j][ch] = clamp01(scratch[ch][j] + scratch[4 + ch][j]);
-          out[j][3] = clamp01(scratch[3][j]);
-        }
-        continue;
-      }
-      // Phong: interpolate position, normal and colour; renormalize; light per pixel.
-      planes_of(r, lay.phong, 10);
-      int done = 0;
-      while (done < n) {
-        if (batch > 0 && (batch_state != state_index || batch_back != back || batch == ShadeScratch::kCapacity))
-          flush();
-        batch_state = state_index;
-        batch_back = back;
-        const int m = std::min(n - done, ShadeScratch::kCapacity - batch);
-        float* dst[10] = {k.px + batch,     k.py + batch,     k.pz + batch,     k.nx + batch,
-                          k.ny + batch,     k.nz + batch,     k.col[0] + batch, k.col[1] + batch,
-                          k.col[2] + batch, k.col[3] + batch};
-        eval_planes(planes, start + done, py, m, dst);
-        const float sign = back ? -1.0f : 1.0f;
-        float* __restrict nxp = k.nx + batch;
-        float* __restrict nyp = k.ny + batch;
-        float* __restrict nzp = k.nz + batch;
-        for (int j = 0; j < m; ++j) {
-          const float len2 = nxp[j] * nxp[j] + nyp[j] * nyp[j] + nzp[j] * nzp[j];
-          const float inv = len2 > 0.0f ? sign / std::sqrt(len2) : 0.0f;
-          nxp[j] *= inv;
-          nyp[j] *= inv;
-          nzp[j] *= inv;
-        }
-        for (int j = 0; j < m; ++j) ts.batch_pixel[batch + j] = static_cast<std::uint16_t>(i0 + start + done + j);
-        batch += m;
-        done += m;
-      }
-    }
-    }
     }
   }
   flush();
