@@ -85,6 +85,11 @@ void scissor(Context& c, GLint x, GLint y, GLsizei w, GLsizei h);
 void point_size(Context& c, float size);
 void line_width(Context& c, float width);
 void call_list(Context& c, GLuint list);
+// Fills a retained block's primitive and index lists from its mode and positions.
+void assemble_retained(RetainedBlock& b);
+// Issues a display list's retained block as executing its commands would; false,
+// having changed nothing, when the current state needs the commands themselves.
+bool draw_retained(Context& c, const std::shared_ptr<const RetainedBlock>& block);
 void list_base(Context& c, GLuint base);
 
 // Shared helpers.

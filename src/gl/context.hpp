@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -31,8 +32,17 @@ constexpr int kMaxViewportSide = kMaxImageSide;
 // bytes of recorded commands; beyond it a command raises GL_OUT_OF_MEMORY and the
 // list being compiled stops growing.
 constexpr std::size_t kListMemoryCap = std::size_t(256) << 20;
+// Retained geometry of display lists (lists.cpp) beyond this many bytes is not kept;
+// those blocks replay through their commands.
+constexpr std::size_t kRetainedMemoryCap = std::size_t(256) << 20;
 // Pending vertices that force a flush, to bound the memory of a long frame.
 constexpr std::size_t kFlushVertexCount = std::size_t(1) << 20;
+// The same for vertices that display lists' retained geometry references. They cost
+// no copy, and every flush is a full pipeline pass, so the bound is far higher; but
+// the pipeline's memory for a frame grows with every vertex in it (about 150 bytes
+// each), so a frame is still split past this many: 4 Mi vertices keep a frame's
+// pipeline memory near 600 MB at the cost of a pass per 4 Mi vertices.
+constexpr std::size_t kFlushRetainedVertexCount = std::size_t(1) << 22;
 // Widths and point sizes the rasterizer accepts (GL_*_RANGE queries); larger
 // requests are clamped to the maximum when drawing.
 constexpr float kMaxPointSize = 64.0f;
@@ -79,9 +89,47 @@ struct MatrixStack {
   const Mat4& top() const { return matrices.back(); }
 };
 
-// A recorded display list: commands as a tagged vector of 32-bit words (lists.cpp).
+// The geometry of one glBegin ... glEnd of a display list whose body holds only
+// vertex attributes, assembled when the list is compiled so that replay hands the
+// engine these arrays instead of re-issuing every vertex (lists.cpp). Immutable once
+// built; draws referencing it share ownership until they are flushed.
+struct RetainedBlock {
+  GLenum mode = GL_POINTS;
+  Primitive primitive = Primitive::kTriangles;
+  std::vector<Vec4> positions;
+  // Empty when the block never sets the attribute: its vertices then take the value
+  // current at replay, which the draw's state carries.
+  std::vector<Vec3> normals;
+  std::vector<Vec4> colors;
+  std::vector<Vec2> texcoords;
+  // Filled polygons, lines or points of `mode` as end() orders them (provoking vertex
+  // last); GL_QUADS splits differently under flat shading, so it keeps both orders.
+  std::vector<std::uint32_t> indices;
+  std::vector<std::uint32_t> flat_indices;
+  // The current values the block's commands leave behind.
+  bool sets_normal = false, sets_color = false, sets_texcoord = false;
+  Vec3 last_normal{0, 0, 1};
+  Vec4 last_color{1, 1, 1, 1};
+  Vec4 last_texcoord{0, 0, 0, 1};
+  std::size_t bytes() const {
+    return positions.size() * sizeof(Vec4) + normals.size() * sizeof(Vec3) + colors.size() * sizeof(Vec4) +
+           texcoords.size() * sizeof(Vec2) + (indices.size() + flat_indices.size()) * sizeof(std::uint32_t);
+  }
+};
+
+// A recorded display list: commands as a tagged vector of 32-bit words (lists.cpp),
+// and the blocks of it that replay as retained geometry.
 struct DisplayList {
   std::vector<std::uint32_t> words;
+  struct Retained {
+    std::uint32_t begin_word = 0;  // offset of the block's kBegin header
+    std::uint32_t end_word = 0;    // offset just past its kEnd
+    std::shared_ptr<const RetainedBlock> block;
+  };
+  std::vector<Retained> retained;  // in word order
+  std::size_t retained_bytes = 0;
+  // What the list counts against kListMemoryCap.
+  std::size_t bytes() const { return words.size() * sizeof(std::uint32_t); }
 };
 
 // The display lists of a context, shared by contexts created with a share list.
@@ -89,6 +137,9 @@ struct ListStore {
   std::mutex mutex;
   std::unordered_map<GLuint, std::shared_ptr<const DisplayList>> lists;
   std::size_t bytes = 0;  // recorded bytes of all lists, against kListMemoryCap
+  // Bytes of all lists' retained geometry, against a cap of their own so that
+  // retaining never makes recording run out of memory sooner.
+  std::size_t retained_bytes = 0;
 };
 
 // A draw issued since the last flush; the Frame's Draw is built from it at flush time,
@@ -99,6 +150,10 @@ struct PendingDraw {
   std::uint32_t first_index = 0, index_count = 0;
   std::uint32_t state = 0;  // index into Context::frame_states
   Mat4 eye_from_model;
+  // Set for a display list's retained geometry: the vertices are the block's arrays
+  // and the indices `retained_indices`, not the context's arenas.
+  std::shared_ptr<const RetainedBlock> block;
+  std::span<const std::uint32_t> retained_indices;
 };
 
 enum class ColorFormat { kRgba, kBgra, kArgb, kRgb, kBgr };
@@ -209,6 +264,7 @@ struct Context {
   std::vector<Vec2> texcoords;
   std::vector<std::uint32_t> indices;
   std::vector<PendingDraw> draws;
+  std::size_t retained_vertices = 0;  // of the draws that reference retained geometry
   std::vector<DrawState> frame_states;
   std::uint64_t state_serial = 1;        // bumped by every change that a DrawState holds
   std::uint64_t snapshot_serial = 0;     // serial of frame_states.back()

@@ -50,6 +50,7 @@ void Context::flush() {
   if (!has_pending()) return;
   if (!buffer || width < 1 || height < 1) {
     draws.clear();
+    retained_vertices = 0;
     pending_clear_color = pending_clear_depth = false;
     return;
   }
@@ -74,6 +75,19 @@ void Context::flush() {
     for (const PendingDraw& p : draws) {
       Draw d;
       d.geometry.primitive = p.primitive;
+      if (p.block) {
+        const RetainedBlock& b = *p.block;
+        d.geometry.positions = b.positions;
+        d.geometry.normals = b.normals;
+        d.geometry.colors = b.colors;
+        d.geometry.texcoords = b.texcoords;
+        d.geometry.indices = p.retained_indices;
+        d.eye_from_model = p.eye_from_model;
+        d.eye_from_model_normal = normal_matrix(p.eye_from_model);
+        d.state = p.state;
+        frame.draws.push_back(d);
+        continue;
+      }
       d.geometry.positions = std::span<const Vec4>(positions.data() + p.first_vertex, p.vertex_count);
       d.geometry.normals = std::span<const Vec3>(normals.data() + p.first_vertex, p.vertex_count);
       d.geometry.colors = std::span<const Vec4>(colors.data() + p.first_vertex, p.vertex_count);
@@ -100,6 +114,7 @@ void Context::flush() {
   texcoords.clear();
   indices.clear();
   draws.clear();
+  retained_vertices = 0;
   frame_states.clear();
   snapshot_serial = 0;
   pending_clear_color = pending_clear_depth = false;

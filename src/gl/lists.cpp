@@ -46,13 +46,103 @@ std::shared_ptr<const DisplayList> find_list(Context& c, GLuint name) {
   return it == c.list_store->lists.end() ? nullptr : it->second;
 }
 
+// The retained block of the glBegin ... glEnd whose kBegin header is at words[at],
+// or null when the block cannot be one: its body holds other commands than vertex
+// attributes, it never ends, or a vertex precedes the first value of an attribute the
+// block sets (that vertex takes the value current at replay, the later ones not, so
+// neither "all inherited" nor "all recorded" describes it). `end_at` receives the
+// offset past kEnd.
+std::shared_ptr<RetainedBlock> retain_block(const std::vector<std::uint32_t>& words, std::size_t at,
+                                            std::size_t& end_at) {
+  const std::uint32_t mode = words[at + 1];
+  if (!is_primitive_mode(mode)) return nullptr;
+  auto b = std::make_shared<RetainedBlock>();
+  b->mode = mode;
+  bool normal_late = false, color_late = false, texcoord_late = false;
+  std::size_t w = at + 1 + (words[at] >> 16);
+  while (w < words.size()) {
+    const Op op = static_cast<Op>(words[w] & 0xFFFF);
+    const std::uint32_t* a = words.data() + w + 1;
+    w += 1 + (words[w] >> 16);
+    auto f = [&](int i) { return as_float(a[i]); };
+    const bool any_vertex = !b->positions.empty();
+    switch (op) {
+      case Op::kEnd: {
+        if (b->positions.empty()) return nullptr;  // nothing to draw: the commands are as cheap
+        if ((b->sets_normal && normal_late) || (b->sets_color && color_late) ||
+            (b->sets_texcoord && texcoord_late))
+          return nullptr;
+        end_at = w;
+        assemble_retained(*b);
+        b->positions.shrink_to_fit();
+        b->normals.shrink_to_fit();
+        b->colors.shrink_to_fit();
+        b->texcoords.shrink_to_fit();
+        b->indices.shrink_to_fit();
+        return b;
+      }
+      case Op::kVertex:
+        b->positions.push_back({f(0), f(1), f(2), f(3)});
+        if (b->sets_normal) b->normals.push_back(b->last_normal);
+        if (b->sets_color) b->colors.push_back(b->last_color);
+        if (b->sets_texcoord) b->texcoords.push_back({b->last_texcoord.x, b->last_texcoord.y});
+        break;
+      case Op::kNormal:
+        if (!b->sets_normal) normal_late = any_vertex;
+        b->sets_normal = true;
+        b->last_normal = {f(0), f(1), f(2)};
+        break;
+      case Op::kColor:
+        if (!b->sets_color) color_late = any_vertex;
+        b->sets_color = true;
+        b->last_color = {f(0), f(1), f(2), f(3)};
+        break;
+      case Op::kTexCoord:
+        if (!b->sets_texcoord) texcoord_late = any_vertex;
+        b->sets_texcoord = true;
+        b->last_texcoord = {f(0), f(1), f(2), f(3)};
+        break;
+      default: return nullptr;
+    }
+  }
+  return nullptr;
+}
+
+// Finds the blocks of a list being stored that replay as retained geometry, as long
+// as they fit in kRetainedMemoryCap beside `other_bytes` of other lists.
+void retain_blocks(DisplayList& list, std::size_t other_bytes) {
+  const std::vector<std::uint32_t>& words = list.words;
+  std::size_t w = 0;
+  while (w < words.size()) {
+    const std::size_t next = w + 1 + (words[w] >> 16);
+    if (static_cast<Op>(words[w] & 0xFFFF) != Op::kBegin) {
+      w = next;
+      continue;
+    }
+    std::size_t end_at = 0;
+    std::shared_ptr<RetainedBlock> b = retain_block(words, w, end_at);
+    if (!b) {
+      w = next;
+      continue;
+    }
+    // Past the cap the list still works, only through its commands.
+    if (other_bytes + list.retained_bytes + b->bytes() > kRetainedMemoryCap) return;
+    list.retained_bytes += b->bytes();
+    list.retained.push_back({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(end_at), std::move(b)});
+    w = end_at;
+  }
+}
+
 void execute(Context& c, const DisplayList& list) {
-  const std::uint32_t* w = list.words.data();
+  const std::uint32_t* const words = list.words.data();
+  const std::uint32_t* w = words;
   const std::uint32_t* const end_words = w + list.words.size();
+  auto retained = list.retained.begin();
   while (w < end_words) {
     const Op op = static_cast<Op>(*w & 0xFFFF);
     const std::uint32_t length = *w >> 16;
     const std::uint32_t* a = w + 1;
+    const auto at = static_cast<std::uint32_t>(w - words);
     w = a + length;
     if (c.in_begin_end && !allowed_in_begin_end(op)) {
       c.set_error(GL_INVALID_OPERATION);
@@ -61,7 +151,14 @@ void execute(Context& c, const DisplayList& list) {
     auto f = [&](int i) { return as_float(a[i]); };
     auto i32 = [&](int i) { return static_cast<GLint>(a[i]); };
     switch (op) {
-      case Op::kBegin: begin(c, a[0]); break;
+      case Op::kBegin:
+        while (retained != list.retained.end() && retained->begin_word < at) ++retained;
+        if (retained != list.retained.end() && retained->begin_word == at && draw_retained(c, retained->block)) {
+          w = words + retained->end_word;
+          break;
+        }
+        begin(c, a[0]);
+        break;
       case Op::kEnd: end(c); break;
       case Op::kVertex: vertex(c, {f(0), f(1), f(2), f(3)}); break;
       case Op::kNormal: set_normal(c, {f(0), f(1), f(2)}); break;
@@ -233,11 +330,29 @@ void glEndList(Context& c) {
   auto list = std::make_shared<DisplayList>();
   list->words = std::move(c.compiling_words);
   list->words.shrink_to_fit();
+  std::size_t other_bytes = 0;
+  {
+    std::lock_guard<std::mutex> lock(c.list_store->mutex);
+    other_bytes = c.list_store->retained_bytes;
+    auto it = c.list_store->lists.find(c.compiling_list);
+    if (it != c.list_store->lists.end() && it->second) other_bytes -= it->second->retained_bytes;
+  }
+  // Outside the lock: assembling a big list takes a while. Another context sharing
+  // the store may store lists meanwhile, so the cap is checked again below.
+  retain_blocks(*list, other_bytes);
   {
     std::lock_guard<std::mutex> lock(c.list_store->mutex);
     auto& slot = c.list_store->lists[c.compiling_list];
-    if (slot) c.list_store->bytes -= slot->words.size() * sizeof(std::uint32_t);
-    c.list_store->bytes += list->words.size() * sizeof(std::uint32_t);
+    if (slot) {
+      c.list_store->bytes -= slot->bytes();
+      c.list_store->retained_bytes -= slot->retained_bytes;
+    }
+    if (c.list_store->retained_bytes + list->retained_bytes > kRetainedMemoryCap) {
+      list->retained.clear();
+      list->retained_bytes = 0;
+    }
+    c.list_store->bytes += list->bytes();
+    c.list_store->retained_bytes += list->retained_bytes;
     slot = std::move(list);
   }
   c.compiling_words = {};
@@ -284,7 +399,8 @@ void glDeleteLists(Context& c, GLuint list, GLsizei range) {
     // A range wider than the table: walk the table instead of the range.
     for (auto it = lists.begin(); it != lists.end();) {
       if (in_range(it->first)) {
-        c.list_store->bytes -= it->second->words.size() * sizeof(std::uint32_t);
+        c.list_store->bytes -= it->second->bytes();
+        c.list_store->retained_bytes -= it->second->retained_bytes;
         it = lists.erase(it);
       } else {
         ++it;
@@ -297,7 +413,8 @@ void glDeleteLists(Context& c, GLuint list, GLsizei range) {
     if (name > 0xFFFFFFFFull) break;
     auto it = lists.find(static_cast<GLuint>(name));
     if (it == lists.end()) continue;
-    c.list_store->bytes -= it->second->words.size() * sizeof(std::uint32_t);
+    c.list_store->bytes -= it->second->bytes();
+    c.list_store->retained_bytes -= it->second->retained_bytes;
     lists.erase(it);
   }
 }

@@ -25,7 +25,7 @@ void add_draw(Context& c, Primitive primitive, std::uint32_t first_vertex, std::
   const Mat4& mv = c.modelview.top();
   if (!c.draws.empty()) {
     PendingDraw& last = c.draws.back();
-    if (last.primitive == primitive && last.state == state && same_matrix(last.eye_from_model, mv) &&
+    if (!last.block && last.primitive == primitive && last.state == state && same_matrix(last.eye_from_model, mv) &&
         last.first_vertex + last.vertex_count == first_vertex &&
         last.first_index + last.index_count == c.indices.size()) {
       const std::uint32_t offset = first_vertex - last.first_vertex;
@@ -131,45 +131,75 @@ struct Facing {
   }
 };
 
-// Turns the primitives of `mode` over the `n` vertices seq(0..n-1) (local to the
-// vertices [first, first + count) of the arena) into draws.
+// Appends the triangles of a filled polygon with the k vertices p (provoking vertex
+// last): fans whose triangles all end with the provoking vertex. Independent quads
+// are split along the diagonal from vertex 0 to 2 when they are not flat shaded
+// (`quads_02`), as Mesa splits them, so Gouraud colours interpolate over the same
+// triangles; flat shading needs the provoking vertex in both halves (diagonal 1 to 3).
+void fill_polygon(std::vector<std::uint32_t>& tris, bool quads_02, const std::uint32_t* p, int k) {
+  if (quads_02) {
+    tris.insert(tris.end(), {p[0], p[1], p[2], p[0], p[2], p[3]});
+    return;
+  }
+  for (int i = 0; i + 2 < k; ++i) tris.insert(tris.end(), {p[i], p[i + 1], p[k - 1]});
+}
+
+// The index list of `mode` over the n vertices seq(0..n-1) when every polygon is
+// filled: points, segments or triangles, whichever the mode makes. Both end() and
+// retained display-list geometry use it, so the two order indices alike.
 template <class Seq>
-void assemble(Context& c, GLenum mode, std::uint32_t first, std::uint32_t count, std::uint32_t n, Seq seq) {
-  std::vector<std::uint32_t> tris, lines, points;
+void fill_only_indices(GLenum mode, std::uint32_t n, Seq seq, bool flat, std::vector<std::uint32_t>& out) {
   switch (mode) {
     case GL_POINTS:
-      for (std::uint32_t i = 0; i < n; ++i) points.push_back(seq(i));
+      for (std::uint32_t i = 0; i < n; ++i) out.push_back(seq(i));
       break;
     case GL_LINES:
-      for (std::uint32_t i = 0; i + 2 <= n; i += 2) lines.insert(lines.end(), {seq(i), seq(i + 1)});
+      for (std::uint32_t i = 0; i + 2 <= n; i += 2) out.insert(out.end(), {seq(i), seq(i + 1)});
       break;
     case GL_LINE_STRIP:
     case GL_LINE_LOOP:
       // Segment i joins vertices i and i + 1 and is provoked by i + 1; the loop's
       // closing segment runs from the last vertex to the first, provoked by the first.
-      for (std::uint32_t i = 0; i + 1 < n; ++i) lines.insert(lines.end(), {seq(i), seq(i + 1)});
-      if (mode == GL_LINE_LOOP && n >= 2) lines.insert(lines.end(), {seq(n - 1), seq(0)});
+      for (std::uint32_t i = 0; i + 1 < n; ++i) out.insert(out.end(), {seq(i), seq(i + 1)});
+      if (mode == GL_LINE_LOOP && n >= 2) out.insert(out.end(), {seq(n - 1), seq(0)});
       break;
+    default: {
+      const bool quads_02 = mode == GL_QUADS && !flat;
+      for_each_polygon(mode, n, seq, [&](const std::uint32_t* p, int k) { fill_polygon(out, quads_02, p, k); });
+      break;
+    }
+  }
+}
+
+Primitive primitive_of(GLenum mode) {
+  switch (mode) {
+    case GL_POINTS: return Primitive::kPoints;
+    case GL_LINES: case GL_LINE_STRIP: case GL_LINE_LOOP: return Primitive::kLines;
+    default: return Primitive::kTriangles;
+  }
+}
+
+// Turns the primitives of `mode` over the `n` vertices seq(0..n-1) (local to the
+// vertices [first, first + count) of the arena) into draws.
+template <class Seq>
+void assemble(Context& c, GLenum mode, std::uint32_t first, std::uint32_t count, std::uint32_t n, Seq seq) {
+  std::vector<std::uint32_t> tris, lines, points;
+  const bool flat = c.shade_model == GL_FLAT;
+  switch (mode) {
+    case GL_POINTS: fill_only_indices(mode, n, seq, flat, points); break;
+    case GL_LINES:
+    case GL_LINE_STRIP:
+    case GL_LINE_LOOP: fill_only_indices(mode, n, seq, flat, lines); break;
     default: {
       const bool fill_only = c.polygon_mode[0] == GL_FILL && c.polygon_mode[1] == GL_FILL;
       const bool cull_all = c.cull_face && c.cull_face_mode == GL_FRONT_AND_BACK;
       if (fill_only && cull_all) return;
-      // Fans whose triangles all end with the provoking vertex. Independent quads are
-      // split along the diagonal from vertex 0 to 2 when they are not flat shaded, as
-      // Mesa splits them, so Gouraud colours interpolate over the same triangles;
-      // flat shading needs the provoking vertex in both halves (diagonal 1 to 3).
-      const bool quads_02 = mode == GL_QUADS && c.shade_model != GL_FLAT;
-      auto fill = [&](const std::uint32_t* p, int k) {
-        if (quads_02) {
-          tris.insert(tris.end(), {p[0], p[1], p[2], p[0], p[2], p[3]});
-          return;
-        }
-        for (int i = 0; i + 2 < k; ++i) tris.insert(tris.end(), {p[i], p[i + 1], p[k - 1]});
-      };
       if (fill_only) {
-        for_each_polygon(mode, n, seq, fill);
+        fill_only_indices(mode, n, seq, flat, tris);
         break;
       }
+      const bool quads_02 = mode == GL_QUADS && !flat;
+      auto fill = [&](const std::uint32_t* p, int k) { fill_polygon(tris, quads_02, p, k); };
       Facing facing;
       facing.prepare(c, first, count);
       for_each_polygon(mode, n, seq, [&](const std::uint32_t* p, int k) {
@@ -214,6 +244,57 @@ void maybe_flush(Context& c) {
 }
 
 }  // namespace
+
+void assemble_retained(RetainedBlock& b) {
+  const auto n = static_cast<std::uint32_t>(b.positions.size());
+  auto seq = [](std::uint32_t i) { return i; };
+  b.primitive = primitive_of(b.mode);
+  b.indices.clear();
+  b.flat_indices.clear();
+  fill_only_indices(b.mode, n, seq, false, b.indices);
+  if (b.mode == GL_QUADS) fill_only_indices(b.mode, n, seq, true, b.flat_indices);
+}
+
+bool draw_retained(Context& c, const std::shared_ptr<const RetainedBlock>& block) {
+  const RetainedBlock& b = *block;
+  // Non-filled polygons need window-space facing per polygon, and a primitive already
+  // open takes the block's vertices as its own: both go through the commands.
+  if (c.in_begin_end) return false;
+  const bool polygons = b.primitive == Primitive::kTriangles;
+  if (polygons && (c.polygon_mode[0] != GL_FILL || c.polygon_mode[1] != GL_FILL)) return false;
+  // The current values end with the block's last ones, and end() would snapshot the
+  // state after all of them (colour material included).
+  if (b.sets_normal) set_normal(c, b.last_normal);
+  if (b.sets_color) set_color(c, b.last_color);
+  if (b.sets_texcoord) set_texcoord(c, b.last_texcoord);
+  if (polygons && c.cull_face && c.cull_face_mode == GL_FRONT_AND_BACK) return true;
+  const std::vector<std::uint32_t>& idx = b.mode == GL_QUADS && c.shade_model == GL_FLAT ? b.flat_indices : b.indices;
+  if (idx.empty()) return true;
+  // Before the state snapshot: a flush drops the frame's snapshots.
+  if (c.retained_vertices + b.positions.size() > kFlushRetainedVertexCount && !c.draws.empty()) c.flush();
+  c.retained_vertices += b.positions.size();
+  std::uint32_t state = c.draw_state_index();
+  // Vertices without their own normal or colour take the state's, which must be the
+  // current one; snapshots are not renewed for a new current normal or colour alone.
+  auto stale = [&](const DrawState& s) {
+    return (b.normals.empty() && std::memcmp(&s.normal, &c.normal, sizeof c.normal) != 0) ||
+           (b.colors.empty() && std::memcmp(&s.color, &c.color, sizeof c.color) != 0);
+  };
+  if (stale(c.frame_states[state])) {
+    c.state_changed();
+    state = c.draw_state_index();
+  }
+  PendingDraw d;
+  d.primitive = b.primitive;
+  d.vertex_count = static_cast<std::uint32_t>(b.positions.size());
+  d.index_count = static_cast<std::uint32_t>(idx.size());
+  d.state = state;
+  d.eye_from_model = c.modelview.top();
+  d.block = block;
+  d.retained_indices = idx;
+  c.draws.push_back(std::move(d));
+  return true;
+}
 
 // ---------------------------------------------------------------------------------------
 // glBegin / glEnd and the current attributes.

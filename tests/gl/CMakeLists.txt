@@ -6,5 +6,6 @@ softlight_test(gl_test gl
   conformance_test.cpp
   lists_test.cpp
   osmesa_test.cpp
-  render_test.cpp)
+  render_test.cpp
+  retained_lists_test.cpp)
 target_link_libraries(gl_test PRIVATE softlight::gl)
