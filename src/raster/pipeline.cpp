@@ -170,13 +170,18 @@ struct ClipPlanes {
   static constexpr int kCount = 7;
 };
 
-ClipPlanes make_clip_planes(float guard_x, float guard_y) {
+// The guard band is kGuardBandPixels around the target (not the viewport, which a GL
+// program may place anywhere and make any size), so window coordinates of unclipped
+// vertices always fit the fixed-point range. x_ndc in [x_lo, x_hi] becomes the planes
+// x - x_lo w >= 0 and x_hi w - x >= 0; the same for y.
+ClipPlanes make_clip_planes(double x_lo, double x_hi, double y_lo, double y_hi) {
+  const auto f = [](double v) { return static_cast<float>(v); };
   return {{{0, 0, 1, 1},
            {0, 0, -1, 1},
-           {-1, 0, 0, guard_x},
-           {1, 0, 0, guard_x},
-           {0, -1, 0, guard_y},
-           {0, 1, 0, guard_y},
+           {-1, 0, 0, f(x_hi)},
+           {1, 0, 0, f(-x_lo)},
+           {0, -1, 0, f(y_hi)},
+           {0, 1, 0, f(-y_lo)},
            {0, 0, 0, 1}}};
 }
 
@@ -236,8 +241,13 @@ struct ScreenVertex {
   float z, inv_w;
 };
 
-// Rounds half away from zero, like lround, without a library call.
+// Rounds half away from zero, like lround, without a library call. The guard band
+// keeps values far inside +-2^29; the clamp (which also maps NaN to the low end) only
+// guards against float rounding at its edge, so the conversion is always defined and
+// edge-function products stay below 2^61.
 inline std::int32_t round_to_fixed(float v) {
+  constexpr float kLimit = 536870912.0f;  // 2^29
+  v = v > -kLimit ? (v < kLimit ? v : kLimit) : -kLimit;
   return static_cast<std::int32_t>(v >= 0.0f ? v + 0.5f : v - 0.5f);
 }
 
@@ -605,14 +615,20 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   ctx.vp_y = static_cast<float>(vp.y);
   ctx.vp_w = static_cast<float>(vw);
   ctx.vp_h = static_cast<float>(vh);
-  // Scissor to the viewport, in raster space (y down).
-  ctx.scissor_x0 = std::clamp(vp.x, 0, target.width);
-  ctx.scissor_x1 = std::clamp(vp.x + vw, 0, target.width);
-  ctx.scissor_y0 = std::clamp(target.height - (vp.y + vh), 0, target.height);
-  ctx.scissor_y1 = std::clamp(target.height - vp.y, 0, target.height);
+  // Scissor to the viewport, in raster space (y down), in 64 bits: a GL viewport may
+  // lie anywhere.
+  const auto clamp_to = [](std::int64_t v, int hi) { return static_cast<int>(std::clamp<std::int64_t>(v, 0, hi)); };
+  const std::int64_t vx = vp.x, vy = vp.y, th = target.height;
+  ctx.scissor_x0 = clamp_to(vx, target.width);
+  ctx.scissor_x1 = clamp_to(vx + vw, target.width);
+  ctx.scissor_y0 = clamp_to(th - (vy + vh), target.height);
+  ctx.scissor_y1 = clamp_to(th - vy, target.height);
   ctx.tiles_x = (target.width + kTileSize - 1) / kTileSize;
-  const ClipPlanes planes =
-      make_clip_planes(1.0f + 2.0f * kGuardBandPixels / ctx.vp_w, 1.0f + 2.0f * kGuardBandPixels / ctx.vp_h);
+  // Window x = vp.x + (x_ndc + 1) vw / 2 within [-G, W + G]; window y (up) likewise.
+  const double guard = kGuardBandPixels;
+  const ClipPlanes planes = make_clip_planes(
+      (-guard - vx) * 2.0 / vw - 1.0, (target.width + guard - vx) * 2.0 / vw - 1.0,
+      (-guard - vy) * 2.0 / vh - 1.0, (target.height + guard - vy) * 2.0 / vh - 1.0);
 
   // 1. Vertex stage, in chunks of vertices across all draws. Vertices inside every
   // clip plane also get their window position here, once, rather than once per
@@ -687,10 +703,11 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
     local.polygon = prim == Primitive::kTriangles;
     if (local.state->scissor_test) {
       const WindowRect& r = local.state->scissor;
-      local.scissor_x0 = std::max(local.scissor_x0, r.x);
-      local.scissor_x1 = std::min(local.scissor_x1, r.x + r.width);
-      local.scissor_y0 = std::max(local.scissor_y0, target.height - (r.y + r.height));
-      local.scissor_y1 = std::min(local.scissor_y1, target.height - r.y);
+      const std::int64_t rx = r.x, ry = r.y, th = target.height;
+      local.scissor_x0 = static_cast<int>(std::max<std::int64_t>(local.scissor_x0, rx));
+      local.scissor_x1 = static_cast<int>(std::min<std::int64_t>(local.scissor_x1, rx + r.width));
+      local.scissor_y0 = static_cast<int>(std::max<std::int64_t>(local.scissor_y0, th - (ry + r.height)));
+      local.scissor_y1 = static_cast<int>(std::min<std::int64_t>(local.scissor_y1, th - ry));
     }
     auto emit = [&](const VertexOut* a, const VertexOut* b, const VertexOut* c, const FlatColors* fc) {
       unsigned ca = outcode(planes, a->clip), cb = outcode(planes, b->clip), cc = outcode(planes, c->clip);
