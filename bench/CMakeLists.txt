@@ -2,3 +2,4 @@
 find_package(benchmark REQUIRED)
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE softlight::softlight benchmark::benchmark)
+add_subdirectory(compare)

@@ -130,7 +130,6 @@ void add_fill(BenchScene& s) {
   const Vec3 centers[] = {{-1.25f, 0.7f, 0.0f}, {1.25f, 0.7f, -0.3f}, {-1.25f, -0.7f, -0.45f}, {1.25f, -0.7f, 0.15f}};
   for (int i = 0; i < 4; ++i)
     s.instances.push_back({0, material(kPalette[i], kShininess[i]), softlight::translate(centers[i])});
-  s.lights = light_rig(static_cast<int>(s.lights.size()), {0, 0, 0}, 1.0f);
 }
 
 void add_grid(BenchScene& s) {
@@ -160,9 +159,11 @@ void add_layers(BenchScene& s) {
   for (int i = 0; i < 4; ++i) {
     const float half_h = (s.camera.position.z - depths[i]) * tan_half * 1.02f;
     const Mat4 world_from_model = softlight::translate({0, 0, depths[i]}) *
-                                  softlight::scale({half_h * aspect, 1.0f, half_h}) *
+                                  softlight::scale({half_h * aspect, half_h, 1.0f}) *
                                   softlight::rotate(90.0f, {1, 0, 0});
-    s.instances.push_back({0, material(kPalette[i + 4], kShininess[i]), world_from_model});
+    // Darker than the spheres: a flat layer facing the lights is lit evenly and would
+    // otherwise clip to white over much of the screen.
+    s.instances.push_back({0, material(kPalette[i + 4] * 0.6f, kShininess[i]), world_from_model});
   }
 }
 
