@@ -11,7 +11,12 @@ Scene scene_for_model(const Model& model, float aspect) {
   if (model.parts.empty()) throw InputError("model has no triangles");
   Scene s;
   const Vec3 centre = (model.bounds_min + model.bounds_max) * 0.5f;
-  float radius = length(model.bounds_max - model.bounds_min) * 0.5f;
+  // The bounding sphere about the box centre that holds every vertex: tighter than the
+  // box's own sphere, so round models fill the frame.
+  float radius2 = 0.0f;
+  for (const MeshPart& part : model.parts)
+    for (const Vec3& p : part.mesh.positions) radius2 = std::max(radius2, dot(p - centre, p - centre));
+  float radius = std::sqrt(radius2);
   if (!(radius > 0.0f) || !std::isfinite(radius)) radius = 1.0f;
 
   const float fov_y = 35.0f;
