@@ -107,3 +107,6 @@ if(softlight_instrument_compile)
     endif()
   endforeach()
 endif()
+
+# The memory check render() makes before allocating (src/core/memory.hpp).
+target_sources(softlight PRIVATE src/core/memory.cpp)

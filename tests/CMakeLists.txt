@@ -29,3 +29,8 @@ if(SOFTLIGHT_GL_TESTS)
   add_subdirectory(mesa)
 endif()
 add_subdirectory(effects)
+# Robustness (docs/robustness.md): hostile files through the command, geometry that
+# breaks rasterizers, limits, interrupted renders, determinism and concurrency; and the
+# fuzz targets, whose seeds and regression inputs ctest replays.
+add_subdirectory(robustness)
+add_subdirectory(fuzz)

@@ -1,5 +1,7 @@
 // The softlight command: argument parsing and printing only; rendering lives in the
 // library.
+#include <pthread.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -10,7 +12,9 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <new>
 #include <sstream>
+#include <thread>
 
 #include "softlight/demo.hpp"
 #include "softlight/error.hpp"
@@ -125,7 +129,39 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
 };
 
+// An interrupt (SIGINT, SIGTERM, SIGHUP) must never leave a temporary file behind or
+// land between writing an output and renaming it into place. Every thread blocks these
+// signals (main blocks them before any worker thread exists, and threads inherit the
+// mask); one thread waits for them and then ends the process as the signal would have,
+// but not while an output is being written: writes hold output_mutex(), so a signal
+// during one takes effect right after its rename. An interrupted render therefore
+// leaves any existing output untouched, or replaced by the complete new file.
+std::mutex& output_mutex() {
+  static std::mutex* m = new std::mutex;  // never destroyed: the signal thread may outlive main
+  return *m;
+}
+
+void start_signal_thread() {
+  sigset_t set;
+  sigemptyset(&set);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&set, sig);
+  if (pthread_sigmask(SIG_BLOCK, &set, nullptr) != 0) return;
+  std::thread([set] {
+    int sig = 0;
+    if (sigwait(&set, &sig) != 0) return;
+    std::lock_guard lock(output_mutex());
+    ::signal(sig, SIG_DFL);
+    sigset_t one;
+    sigemptyset(&one);
+    sigaddset(&one, sig);
+    pthread_sigmask(SIG_UNBLOCK, &one, nullptr);
+    raise(sig);
+    _exit(128 + sig);
+  }).detach();
+}
+
 void write_output(const Image& image, const std::string& path, Gamma gamma) {
+  std::lock_guard lock(output_mutex());
   if (path == "-") {
     std::vector<std::uint8_t> png = encode_png(image, gamma);
     if (std::fwrite(png.data(), 1, png.size(), stdout) != png.size() || std::fflush(stdout) != 0)
@@ -188,12 +224,14 @@ int run_render(const std::string& input, const CommonFlags& flags, const std::ve
   Progress progress(flags.quiet);
   RenderOptions options = l.options;
   progress.attach(options, "rendering " + fs::path(input).filename().string());
-  write_output(render(l.scene, options), flags.output, options.gamma);
+  const Image image = render(l.scene, options);
+  write_output(image, flags.output, options.gamma);
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     RenderOptions o = l.options;
     o.output = outputs[i];
     o.gamma = Gamma::kLinear;  // buffers are data, not pictures
-    write_png(render(l.scene, o), aov_path(flags.output, aovs[i]));
+    const Image aov = render(l.scene, o);
+    write_output(aov, aov_path(flags.output, aovs[i]), Gamma::kLinear);
   }
   return 0;
 }
@@ -207,7 +245,8 @@ int run_demo(const std::string& name, const CommonFlags& flags, bool list) {
   DemoScene demo = make_demo(name);
   RenderOverrides overrides = flags.overrides();
   Gamma gamma = overrides.gamma.value_or(demo.panels.front().options.gamma);
-  write_output(render_demo(demo, overrides), flags.output, gamma);
+  const Image image = render_demo(demo, overrides);
+  write_output(image, flags.output, gamma);
   return 0;
 }
 
@@ -230,9 +269,14 @@ int run_compare(const std::string& input, const CommonFlags& flags, const std::s
   }
   SheetOptions sheet;
   sheet.title = fs::path(input).filename().string();
-  write_output(compose_sheet(panels, labels, sheet), flags.output, Gamma::kLinear);
+  const Image image = compose_sheet(panels, labels, sheet);
+  write_output(image, flags.output, Gamma::kLinear);
   return 0;
 }
+
+// The prefix of an error without a file of its own (a limit, memory, an I/O failure):
+// the input being rendered, so the message still names the file it concerns.
+std::string where(const std::string& input) { return (input.empty() ? std::string("softlight") : input) + ": "; }
 
 }  // namespace
 
@@ -269,6 +313,7 @@ int main(int argc, char** argv) {
       ->required();
   compare_flags.add_to(compare_cmd, true);
 
+  start_signal_thread();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -285,8 +330,11 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << e.describe() << '\n';
     return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << where(input) << "error: out of memory\n";
+    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "softlight: error: " << e.what() << '\n';
+    std::cerr << where(input) << "error: " << e.what() << '\n';
     return 1;
   }
   return 0;

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
@@ -327,6 +328,32 @@ Image decode_png(const std::uint8_t* data, std::size_t size, const std::string& 
         height > static_cast<std::uint32_t>(kMaxImageSide)) {
       throw InputError(name, 0, 0, size_limit_message(width, height));
     }
+  }
+
+  // libpng 1.6.39 allocates a text chunk's buffer at its declared length (up to 2^31
+  // bytes) before reading it, whatever png_set_chunk_malloc_max says, so a 50-byte
+  // file could make it allocate 2 GiB. Every chunk must therefore fit in the bytes that
+  // are really there, which bounds each allocation by the input's size, and chunks
+  // other than IDAT by kMaxChunkBytes.
+  for (std::size_t at = kSignatureBytes; size - at >= 8;) {
+    const std::uint64_t length = big_endian_u32(data + at);
+    const std::string type(reinterpret_cast<const char*>(data) + at + 4, 4);
+    const std::string printable = std::all_of(type.begin(), type.end(), [](char c) { return std::isalpha(static_cast<unsigned char>(c)); })
+                                      ? "'" + type + "'"
+                                      : "of unknown type";
+    if (length + 12 > size - at) {
+      throw InputError(name, 0, 0,
+                       "truncated PNG data: chunk " + printable + " at byte " + std::to_string(at) + " claims " +
+                           std::to_string(length) + " bytes, but only " + std::to_string(size - at - std::min<std::size_t>(size - at, 12)) +
+                           " remain");
+    }
+    if (type != "IDAT" && length > kMaxChunkBytes) {
+      throw InputError(name, 0, 0,
+                       "PNG chunk " + printable + " at byte " + std::to_string(at) + " has " + std::to_string(length) +
+                           " bytes; the limit is " + std::to_string(kMaxChunkBytes) + " for chunks other than IDAT");
+    }
+    if (type == "IEND") break;
+    at += static_cast<std::size_t>(length) + 12;
   }
 
   DecodeState state;

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/memory.hpp"
 #include "io/scene_json.hpp"
 #include "softlight/error.hpp"
 #include "softlight/mesh_io.hpp"
@@ -764,6 +765,12 @@ class Reader {
     object(v, kind);
     std::string key(kind);  // the shape and its arguments, for the cache
     std::function<Mesh()> make;
+    // Upper bounds of the shape's vertices and triangles, for the memory check below.
+    std::uint64_t vertices = 0, triangles = 0;
+    auto grid = [&](std::uint64_t a, std::uint64_t b) {
+      vertices = (a + 1) * (b + 1) + 2 * (a + 1);
+      triangles = 2 * a * b + 2 * a;
+    };
     if (kind == "sphere") {
       check_keys(v, kSphereKeys, "sphere");
       const float radius = size_param(v, "radius", 1.0f);
@@ -771,6 +778,7 @@ class Reader {
       const int rings = count_param(v, "rings", std::max(2, segments / 2), 2);
       key += " " + format_number(radius) + " " + std::to_string(segments) + " " + std::to_string(rings);
       make = [=] { return make_uv_sphere(radius, segments, rings); };
+      grid(segments, rings);
     } else if (kind == "plane") {
       check_keys(v, kPlaneKeys, "plane");
       const auto size = pair_param(v, "size", 2.0f, "a number or an array [x, z] of 2 numbers",
@@ -781,6 +789,7 @@ class Reader {
       key += " " + format_number(size.first) + " " + format_number(size.second) + " " + std::to_string(div.first) +
              " " + std::to_string(div.second);
       make = [=] { return make_plane(size.first, size.second, div.first, div.second); };
+      grid(div.first, div.second);
     } else if (kind == "cube") {
       check_keys(v, kCubeKeys, "cube");
       const float size = size_param(v, "size", 2.0f);
@@ -796,6 +805,7 @@ class Reader {
         make = [=] { return make_cylinder(radius, height, segments); };
       else
         make = [=] { return make_cone(radius, height, segments); };
+      grid(segments, 4);
     } else {
       check_keys(v, kTorusKeys, "torus");
       const float major = size_param(v, "major_radius", 0.75f);
@@ -805,9 +815,27 @@ class Reader {
       key += " " + format_number(major) + " " + format_number(minor) + " " + std::to_string(major_segments) + " " +
              std::to_string(minor_segments);
       make = [=] { return make_torus(major, minor, major_segments, minor_segments); };
+      grid(major_segments, minor_segments);
     }
     key += "\n" + normals;
     if (const auto it = cache_.find(key); it != cache_.end()) return it->second.front().mesh;
+    // Each shape is within its own vertex limit, but a short file can list many large
+    // ones: before building one, the shapes so far must fit in memory together with
+    // what rendering them will take, or the file is refused here, at this shape,
+    // instead of exhausting the machine while it is read.
+    // (A shape over its own limit is left to make_*, which reports that limit.)
+    if (vertices <= static_cast<std::uint64_t>(kMaxShapeCount)) {
+      shape_vertices_ += vertices;
+      shape_triangles_ += triangles;
+      constexpr std::uint64_t kMeshBytesPerVertex = sizeof(Vec3) * 2 + sizeof(Vec2), kMeshBytesPerTriangle = 12;
+      try {
+        check_memory_available(shape_vertices_ * kMeshBytesPerVertex + shape_triangles_ * kMeshBytesPerTriangle +
+                                   render_memory_bytes(0, 0, 0, shape_triangles_, shape_vertices_),
+                               "building the scene's shapes");
+      } catch (const LimitError& e) {
+        fail(v, quote(kind) + ": " + e.what());
+      }
+    }
     Mesh mesh;
     try {
       mesh = make();
@@ -900,6 +928,7 @@ class Reader {
   std::unordered_map<std::string, Material> materials_;
   std::vector<std::string_view> material_names_;  // in file order, for suggestions
   std::map<std::string, std::vector<Part>> cache_;
+  std::uint64_t shape_vertices_ = 0, shape_triangles_ = 0;  // of the distinct shapes built so far
 };
 
 }  // namespace

@@ -1,7 +1,10 @@
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <string>
 
+#include "core/memory.hpp"
 #include "lighting/lighting.hpp"
 #include "raster/frame.hpp"
 #include "raster/pipeline.hpp"
@@ -35,11 +38,39 @@ void check_camera(const Camera& c) {
     throw InputError("orthographic camera height must be positive");
 }
 
-// Positions as (x, y, z, 1) for the pipeline, which takes homogeneous positions.
-std::vector<Vec4> homogeneous(const std::vector<Vec3>& p) {
-  std::vector<Vec4> out(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) out[i] = to_vec4(p[i], 1.0f);
-  return out;
+
+// Pipelines (with their worker threads and per-frame memory) and depth buffers are
+// kept between render() calls, so repeated renders neither start threads nor fault in
+// fresh memory. Concurrent calls each take their own.
+struct Renderer {
+  std::unique_ptr<Pipeline> pipeline;
+  std::vector<float> depth;
+  int threads = 0;
+};
+
+std::mutex renderers_mutex;
+std::vector<Renderer> idle_renderers;
+constexpr std::size_t kMaxIdleRenderers = 4;
+
+Renderer take_renderer(int threads) {
+  {
+    std::lock_guard lock(renderers_mutex);
+    for (std::size_t i = 0; i < idle_renderers.size(); ++i)
+      if (idle_renderers[i].threads == threads) {
+        Renderer r = std::move(idle_renderers[i]);
+        idle_renderers.erase(idle_renderers.begin() + static_cast<std::ptrdiff_t>(i));
+        return r;
+      }
+  }
+  Renderer r;
+  r.pipeline = std::make_unique<Pipeline>(threads);
+  r.threads = threads;
+  return r;
+}
+
+void give_back(Renderer r) {
+  std::lock_guard lock(renderers_mutex);
+  if (idle_renderers.size() < kMaxIdleRenderers) idle_renderers.push_back(std::move(r));
 }
 
 // Replaces the image with linear eye-space depth as grey, normalized over the covered
@@ -77,6 +108,7 @@ Image render(const Scene& scene, const RenderOptions& options) {
     throw LimitError("image size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
                      " is outside 1.." + std::to_string(kMaxImageSide) + " per side");
   check_camera(scene.camera);
+  check_render_memory(options.width, options.height, options.format == PixelFormat::kRgba8 ? 4 : 16, scene.objects);
   Image image(options.width, options.height, options.format);
 
   const Mat4 eye_from_world = scene.camera.eye_from_world();
@@ -95,8 +127,6 @@ Image render(const Scene& scene, const RenderOptions& options) {
   model.clip_negative = options.clip_negative;
   for (const Light& l : scene.lights) model.lights.push_back(to_eye_light(l, eye_from_world));
 
-  std::vector<std::vector<Vec4>> positions;
-  positions.reserve(scene.objects.size());
   // Meshes without normals get smooth ones, made here on a copy.
   std::vector<std::shared_ptr<const Mesh>> generated;
   for (const Object& object : scene.objects) {
@@ -121,9 +151,8 @@ Image render(const Scene& scene, const RenderOptions& options) {
     s.cull = options.cull;
     s.normalize_normals = options.normalize_normals;
     s.color_material = mesh->colors.empty() ? ColorMaterial::kNone : ColorMaterial::kAmbientAndDiffuse;
-    positions.push_back(homogeneous(mesh->positions));
     Draw d;
-    d.geometry.positions = positions.back();
+    d.geometry.positions3 = mesh->positions;
     d.geometry.normals = mesh->normals;
     d.geometry.colors = mesh->colors;
     d.geometry.texcoords = mesh->texcoords;
@@ -135,7 +164,9 @@ Image render(const Scene& scene, const RenderOptions& options) {
     frame.draws.push_back(d);
   }
 
-  std::vector<float> depth(static_cast<std::size_t>(options.width) * options.height, 1.0f);
+  Renderer renderer = take_renderer(options.threads);
+  std::vector<float>& depth = renderer.depth;
+  depth.resize(static_cast<std::size_t>(options.width) * options.height);
   ColorTarget target;
   target.data = image.data();
   target.width = options.width;
@@ -144,9 +175,9 @@ Image render(const Scene& scene, const RenderOptions& options) {
   target.format = options.format == PixelFormat::kRgba8 ? TargetFormat::kRgba8 : TargetFormat::kRgba32f;
   target.gamma = options.gamma;
   target.clamp = false;
-  Pipeline pipeline(options.threads);
-  pipeline.render(frame, target, depth.data());
+  renderer.pipeline->render(frame, target, depth.data());
   if (options.output == RenderOutput::kDepth) depth_to_grey(depth, frame.clip_from_eye, image);
+  give_back(std::move(renderer));
   return image;
 }
 
