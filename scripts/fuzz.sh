@@ -10,9 +10,11 @@
 #
 # Each target runs with a 1 MiB input cap, 2 GiB RSS and single-allocation caps, its
 # dictionary and a working corpus in build-fuzz/corpus/<target> that starts from the
-# seeds and grows across runs. A crash, leak, timeout or out-of-memory fails the run;
-# the input is left in build-fuzz/artifacts/<target>/. Once it is fixed, copy it to
-# tests/data/regress/<target>/ so every build replays it (docs/robustness.md).
+# seeds and grows across runs. A crash, leak, timeout or out-of-memory is a finding;
+# its input is left in build-fuzz/artifacts/<target>/. Once it is fixed, copy it to
+# tests/data/regress/<target>/ so every build replays it (docs/robustness.md). A seed
+# or regression input that fails always fails the run; a new finding of the 60-s
+# exploration in --ci mode is reported as a warning, and fails --long runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -113,9 +115,10 @@ fuzz_one() {
   echo "fuzz: $t: ${seconds} s, $stats corpus $(ls "$corpus" | wc -l)"
 }
 
+replay_failed=0
+for t in "${targets[@]}"; do replay "$t" || replay_failed=1; done
+[ "$mode" = replay ] && exit $replay_failed
 failed=0
-for t in "${targets[@]}"; do replay "$t" || failed=1; done
-[ "$mode" = replay ] && exit $failed
 
 # At most $jobs targets at once (the machine has two cores).
 pids=()
@@ -131,6 +134,10 @@ for t in "${targets[@]}"; do
   fi
 done
 for p in "${pids[@]}"; do wait "$p" || failed=1; done
+if [ $replay_failed -ne 0 ]; then
+  echo "fuzz: FAILED: a seed or regression input fails (see above; logs in $build/fuzz-logs)" >&2
+  exit 1
+fi
 if [ $failed -ne 0 ]; then
   # In CI a crash that the 60 s of exploration happens upon is reported loudly, with
   # its input kept, but does not fail the run: replaying the seeds and every
