@@ -67,6 +67,9 @@ struct RenderOptions {
   bool normalize_normals = true;
   // Worker threads; 0 means one per core. The image does not depend on this.
   int threads = 0;
+  // Side of the screen tiles threads work on, in pixels: 0 for the default (64), or 8,
+  // 16, 32 or 64. The image does not depend on this either.
+  int tile_size = 0;
   Vec4 background{0, 0, 0, 1};  // linear RGBA
   Gamma gamma = Gamma::kLinear;
   PixelFormat format = PixelFormat::kRgba8;  // kRgba32f keeps full precision (values in [0, 1])
@@ -87,6 +90,7 @@ struct RenderOverrides {
   std::optional<Reflection> reflection;
   std::optional<Viewer> viewer;
   std::optional<int> threads;
+  std::optional<int> tile_size;
   std::optional<Vec4> background;
   std::optional<Gamma> gamma;
   std::optional<bool> two_sided;

@@ -258,7 +258,9 @@ void glPixelStoref(Context& c, GLenum pname, GLfloat param) {
   if (pname == GL_PACK_SWAP_BYTES || pname == GL_PACK_LSB_FIRST || pname == GL_UNPACK_SWAP_BYTES ||
       pname == GL_UNPACK_LSB_FIRST)
     return pixel_store(c, pname, param != 0.0f);
-  pixel_store(c, pname, static_cast<GLint>(std::lround(param)));
+  // NaN and values beyond GLint's range are refused as a negative value would be.
+  const bool in_range = param > -2147483648.0f && param < 2147483648.0f;
+  pixel_store(c, pname, in_range ? static_cast<GLint>(std::lround(param)) : -1);
 }
 
 void glFlush(Context& c) { c.flush(); }

@@ -241,10 +241,11 @@ void light_model(Context& c, GLenum pname, const float* v, bool vector) {
     case GL_LIGHT_MODEL_LOCAL_VIEWER: c.local_viewer = v[0] != 0.0f; break;
     case GL_LIGHT_MODEL_TWO_SIDE: c.two_side = v[0] != 0.0f; break;
     case GL_LIGHT_MODEL_COLOR_CONTROL: {
-      const GLenum mode = static_cast<GLenum>(v[0]);
-      if (static_cast<float>(mode) != v[0] || (mode != GL_SINGLE_COLOR && mode != GL_SEPARATE_SPECULAR_COLOR))
-        return c.set_error(GL_INVALID_ENUM);
-      c.color_control = mode;
+      // Compared as floats: converting an arbitrary float (negative, huge, NaN) to GLenum
+      // first would be undefined.
+      const bool single = v[0] == static_cast<float>(GL_SINGLE_COLOR);
+      if (!single && v[0] != static_cast<float>(GL_SEPARATE_SPECULAR_COLOR)) return c.set_error(GL_INVALID_ENUM);
+      c.color_control = single ? GL_SINGLE_COLOR : GL_SEPARATE_SPECULAR_COLOR;
       break;
     }
     default: return c.set_error(GL_INVALID_ENUM);

@@ -108,6 +108,9 @@ struct Frame {
   float clear_depth_value = 1.0f;
   // Clears touch only this rectangle when it is not empty (glClear under the scissor test).
   WindowRect clear_rect;
+  // Screen tile side in pixels; 0 means kDefaultTileSize (raster/pipeline.hpp lists the
+  // sizes allowed: 8, 16, 32, 64). The image does not depend on it.
+  int tile_size = 0;
 };
 
 // Pixel layouts the pipeline can write (OSMesa's formats among them).

@@ -226,6 +226,7 @@ struct SetupContext {
   int target_width, target_height;
   float vp_x, vp_y, vp_w, vp_h;
   int scissor_x0, scissor_y0, scissor_x1, scissor_y1;  // raster space, exclusive max
+  int tile_size;
   int tiles_x;
   bool polygon = true;  // false for the quads of points and lines: no facing, no culling
 };
@@ -505,20 +506,20 @@ void expand_line(const SetupContext& ctx, const VertexOut& v0, const VertexOut& 
 }
 
 void bin_chunk(const SetupContext& ctx, Chunk& chunk) {
-  const int tiles_x = ctx.tiles_x;
-  const int tiles_y = (ctx.target_height + kTileSize - 1) / kTileSize;
+  const int tiles_x = ctx.tiles_x, size = ctx.tile_size;
+  const int tiles_y = (ctx.target_height + size - 1) / size;
   chunk.bin_offsets.assign(static_cast<std::size_t>(tiles_x) * tiles_y + 1, 0);
   for (const Record& r : chunk.records)
-    for (int ty = r.min_y / kTileSize; ty <= r.max_y / kTileSize; ++ty)
-      for (int tx = r.min_x / kTileSize; tx <= r.max_x / kTileSize; ++tx)
+    for (int ty = r.min_y / size; ty <= r.max_y / size; ++ty)
+      for (int tx = r.min_x / size; tx <= r.max_x / size; ++tx)
         ++chunk.bin_offsets[ty * tiles_x + tx + 1];
   for (std::size_t i = 1; i < chunk.bin_offsets.size(); ++i) chunk.bin_offsets[i] += chunk.bin_offsets[i - 1];
   chunk.bin_items.resize(chunk.bin_offsets.back());
   std::vector<std::uint32_t> fill(chunk.bin_offsets.begin(), chunk.bin_offsets.end() - 1);
   for (std::size_t i = 0; i < chunk.records.size(); ++i) {
     const Record& r = chunk.records[i];
-    for (int ty = r.min_y / kTileSize; ty <= r.max_y / kTileSize; ++ty)
-      for (int tx = r.min_x / kTileSize; tx <= r.max_x / kTileSize; ++tx)
+    for (int ty = r.min_y / size; ty <= r.max_y / size; ++ty)
+      for (int tx = r.min_x / size; tx <= r.max_x / size; ++tx)
         chunk.bin_items[fill[ty * tiles_x + tx]++] = static_cast<std::uint16_t>(i);
   }
 }
@@ -582,9 +583,17 @@ TileState tile_state_of(const DrawState& s) {
 
 }  // namespace
 
+void check_tile_size(int size) {
+  if (size == 0) return;
+  if (size < kMinTileSize || size > kMaxTileSize || (size & (size - 1)) != 0)
+    throw InputError("tile size " + std::to_string(size) + " is not a power of two from " +
+                     std::to_string(kMinTileSize) + " to " + std::to_string(kMaxTileSize));
+}
+
 void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float* depth) {
   if (target.width < 1 || target.height < 1 || target.width > kMaxImageSide || target.height > kMaxImageSide)
     throw LimitError("render target size is outside 1.." + std::to_string(kMaxImageSide));
+  check_tile_size(frame.tile_size);
   const int threads = pool.size();
   while (static_cast<int>(shade_scratch.size()) < threads)
     shade_scratch.push_back(std::make_unique<ShadeScratch>());
@@ -623,7 +632,8 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   ctx.scissor_x1 = clamp_to(vx + vw, target.width);
   ctx.scissor_y0 = clamp_to(th - (vy + vh), target.height);
   ctx.scissor_y1 = clamp_to(th - vy, target.height);
-  ctx.tiles_x = (target.width + kTileSize - 1) / kTileSize;
+  ctx.tile_size = frame.tile_size == 0 ? kDefaultTileSize : frame.tile_size;
+  ctx.tiles_x = (target.width + ctx.tile_size - 1) / ctx.tile_size;
   // Window x = vp.x + (x_ndc + 1) vw / 2 within [-G, W + G]; window y (up) likewise.
   const double guard = kGuardBandPixels;
   const ClipPlanes planes = make_clip_planes(
@@ -772,6 +782,7 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   job.chunk_count = static_cast<int>(chunk_views.size());
   job.target = target;
   job.depth = depth;
+  job.tile_size = ctx.tile_size;
   job.tiles_x = ctx.tiles_x;
   job.output = frame.output;
   job.clear_color = frame.clear_color;
@@ -779,7 +790,7 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   job.clear_color_value = frame.clear_color_value;
   job.clear_depth_value = frame.clear_depth_value;
   job.clear_rect = frame.clear_rect;
-  const int tiles_y = (target.height + kTileSize - 1) / kTileSize;
+  const int tiles_y = (target.height + ctx.tile_size - 1) / ctx.tile_size;
   std::atomic<int> tiles_done{0};
   const int tile_count = ctx.tiles_x * tiles_y;
   pool.parallel_for(tile_count, [&](int tile, int worker) {

@@ -12,8 +12,14 @@ namespace softlight {
 
 class ThreadPool;
 
-// Side of the square screen tiles that are the unit of parallel work.
-constexpr int kTileSize = 64;
+// Side of the square screen tiles that are the unit of parallel work: the default, and
+// the sizes a Frame may ask for (powers of two from kMinTileSize to kMaxTileSize, so
+// every tile lies inside one kMaxTileSize block). The image does not depend on it.
+// Smaller tiles balance threads better on small images but cost bin memory: 4 bytes
+// per tile per chunk of 2048 triangles.
+constexpr int kDefaultTileSize = 64;
+constexpr int kMinTileSize = 8;
+constexpr int kMaxTileSize = 64;
 // Sub-pixel precision of the fixed-point rasterizer: 1/256 pixel.
 constexpr int kSubpixelBits = 8;
 // Vertices may lie this many pixels outside the viewport before triangles are clipped

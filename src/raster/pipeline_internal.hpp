@@ -70,6 +70,7 @@ struct TileJob {
   int chunk_count;
   ColorTarget target;
   float* depth;
+  int tile_size;  // side of a tile in pixels, <= kMaxTileSize
   int tiles_x;
   RenderOutput output;
   bool clear_color, clear_depth;
@@ -87,7 +88,10 @@ struct ShadeScratch {
   float amb[3][kCapacity], dif[3][kCapacity], spe[3][kCapacity], alpha[kCapacity];
 };
 
-constexpr int kTilePixels = kTileSize * kTileSize;
+// Tile scratch is laid out for the largest tile: pixel (x, y) of a tile at
+// y * kTileStride + x whatever the tile size.
+constexpr int kTileStride = kMaxTileSize;
+constexpr int kTilePixels = kTileStride * kMaxTileSize;
 
 struct TileScratch {
   float depth[kTilePixels];

@@ -15,6 +15,17 @@ namespace {
 
 [[gnu::always_inline]] inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
 
+// Scales (x, y, z) to length `sign` (+1 or -1); a zero, infinite or NaN vector (which
+// extreme projective matrices can interpolate) becomes 0. Branch-free for the vectorizer.
+[[gnu::always_inline]] inline void unit_or_zero(float& x, float& y, float& z, float sign) {
+  const float len2 = x * x + y * y + z * z;
+  const bool ok = len2 > 0.0f && len2 <= 3.4028235e38f;
+  const float inv = sign / std::sqrt(ok ? len2 : 1.0f);
+  x = ok ? x * inv : 0.0f;
+  y = ok ? y * inv : 0.0f;
+  z = ok ? z * inv : 0.0f;
+}
+
 // Edge (a -> b) is a top edge (horizontal, above the interior) or a left edge; in
 // raster space with positive area, that is dy < 0, or dy == 0 and dx > 0.
 [[gnu::always_inline]] inline bool top_left(std::int64_t dx, std::int64_t dy) {
@@ -132,7 +143,7 @@ void load_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts
     const float* depth_row = job.depth + static_cast<std::size_t>(y0 + y) * t.width + x0;
     const bool row_in = y0 + y >= cy0 && y0 + y < cy1;
     for (int x = 0; x < w; ++x) {
-      const int i = y * kTileSize + x;
+      const int i = y * kTileStride + x;
       ts.id[i] = kNoTriangle;
       const bool in_clear = row_in && x0 + x >= cx0 && x0 + x < cx1;
       ts.depth[i] = job.clear_depth && in_clear ? job.clear_depth_value : depth_row[x];
@@ -195,13 +206,13 @@ void store_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& t
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
         for (int k = 0; k < 3; ++k)
-          ts.color[y * kTileSize + x][k] = srgb_encode(ts.color[y * kTileSize + x][k]);
+          ts.color[y * kTileStride + x][k] = srgb_encode(ts.color[y * kTileStride + x][k]);
   }
   for (int y = 0; y < h; ++y) {
     std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
-    std::memcpy(job.depth + static_cast<std::size_t>(y0 + y) * t.width + x0, ts.depth + y * kTileSize,
+    std::memcpy(job.depth + static_cast<std::size_t>(y0 + y) * t.width + x0, ts.depth + y * kTileStride,
                 sizeof(float) * static_cast<std::size_t>(w));
-    const float(*c)[4] = ts.color + y * kTileSize;
+    const float(*c)[4] = ts.color + y * kTileStride;
     switch (t.format) {
       case TargetFormat::kRgba8: {
         std::uint8_t* __restrict p = row + 4 * x0;
@@ -308,17 +319,20 @@ void make_planes(const Record& r, int ox, int oy, const int* offsets, int count,
 
 // Evaluates the planes for n pixels of row y starting at pixel x0 (centres at +0.5;
 // coordinates relative to the planes' origin), writing attribute a of pixel j to
-// out[a][j].
+// out[a][j]. Each pixel's value is computed from its own coordinates, never carried
+// along the row, so it does not depend on where a run or a tile starts: images are the
+// same for every tile size.
 void eval_planes(const Planes& p, int x0, int y, int n, float* const* out) {
   const float cy = static_cast<float>(y) + 0.5f;
-  float rq[kTileSize];
-  const float q0 = p.q[0] * (static_cast<float>(x0) + 0.5f) + p.q[1] * cy + p.q[2];
-  for (int j = 0; j < n; ++j) rq[j] = 1.0f / (q0 + p.q[0] * static_cast<float>(j));
+  float cx[kMaxTileSize], rq[kMaxTileSize];
+  for (int j = 0; j < n; ++j) cx[j] = static_cast<float>(x0 + j) + 0.5f;
+  const float q_row = p.q[1] * cy + p.q[2];
+  for (int j = 0; j < n; ++j) rq[j] = 1.0f / (p.q[0] * cx[j] + q_row);
   for (int a = 0; a < p.count; ++a) {
-    const float f0 = p.f[a][0] * (static_cast<float>(x0) + 0.5f) + p.f[a][1] * cy + p.f[a][2];
+    const float f_row = p.f[a][1] * cy + p.f[a][2];
     const float fx = p.f[a][0];
     float* __restrict dst = out[a];
-    for (int j = 0; j < n; ++j) dst[j] = (f0 + fx * static_cast<float>(j)) * rq[j];
+    for (int j = 0; j < n; ++j) dst[j] = (fx * cx[j] + f_row) * rq[j];
   }
 }
 
@@ -380,9 +394,16 @@ void combine(const ShadeScratch& k, int n, bool separate_specular, RenderOutput 
 
 void run_tile(const TileJob& job, int tile, TileScratch& ts) {
   const ColorTarget& target = job.target;
+  const int size = job.tile_size;
   const int tx = tile % job.tiles_x, ty = tile / job.tiles_x;
-  const int x0 = tx * kTileSize, y0 = ty * kTileSize;
-  const int w = std::min(kTileSize, target.width - x0), h = std::min(kTileSize, target.height - y0);
+  const int x0 = tx * size, y0 = ty * size;
+  const int w = std::min(size, target.width - x0), h = std::min(size, target.height - y0);
+  // Interpolation planes are relative to the corner of the kMaxTileSize block holding
+  // the tile (tile sizes divide kMaxTileSize), not to the tile's own corner: the same
+  // origin whatever the tile size, so the same rounding. (bx, by) is the tile's offset
+  // in its block.
+  const int ox = x0 - x0 % kMaxTileSize, oy = y0 - y0 % kMaxTileSize;
+  const int bx = x0 - ox, by = y0 - oy;
   load_tile(job, x0, y0, w, h, ts);
 
   // Visibility: depth test every covered sample, remember the winning triangle.
@@ -404,7 +425,7 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
       const float inv_area = 1.0f / static_cast<float>(e.area);
       const float dz1 = r.z[1] - r.z[0], dz2 = r.z[2] - r.z[0];
       for (int py = py0; py <= py1; ++py) {
-        const int i = (py - y0) * kTileSize + (px0 - x0);
+        const int i = (py - y0) * kTileStride + (px0 - x0);
         cover_fn(e, r, test, write, inv_area, dz1, dz2, px0, px1, py, ts.depth + i, ts.id + i, id);
       }
     }
@@ -449,12 +470,12 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
   // reuse them.
   auto planes_of = [&](const Record& r, const int* layout, int count) {
     if (planes_for != &r || planes_layout != layout) {
-      make_planes(r, x0, y0, layout, count, planes);
+      make_planes(r, ox, oy, layout, count, planes);
       planes_for = &r;
       planes_layout = layout;
     }
   };
-  float scratch[kMaxAttributes][kTileSize];
+  float scratch[kMaxAttributes][kMaxTileSize];
   float* rows[kMaxAttributes];
   // Shade triangle by triangle, in submission order, over the pixels each one won: the
   // interpolation planes are made once per triangle and tile. The order does not change
@@ -473,7 +494,7 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
       for (int py = ry0; py <= ry1; ++py) {
         int px = rx0;
         while (px <= rx1) {
-          const int i0 = py * kTileSize;
+          const int i0 = py * kTileStride;
           if (ts.id[i0 + px] != id) {
             ++px;
             continue;
@@ -487,7 +508,7 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
 
           if (job.output == RenderOutput::kDepth) {
             for (int j = 0; j < n; ++j) {
-              const float d = ts.depth[i0 + start + j];
+              const float d = clamp01(ts.depth[i0 + start + j]);
               out[j][0] = out[j][1] = out[j][2] = d;
               out[j][3] = 1.0f;
             }
@@ -496,15 +517,14 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
           if (job.output == RenderOutput::kNormal) {
             for (int a = 0; a < 3; ++a) rows[a] = scratch[a];
             planes_of(r, lay.normal, 3);
-            eval_planes(planes, start, py, n, rows);
+            eval_planes(planes, start + bx, py + by, n, rows);
             const float sign = r.back && s.two_sided ? -1.0f : 1.0f;
             for (int j = 0; j < n; ++j) {
-              const float nx = scratch[0][j], ny = scratch[1][j], nz = scratch[2][j];
-              const float len2 = nx * nx + ny * ny + nz * nz;
-              const float inv = len2 > 0.0f ? sign / std::sqrt(len2) : 0.0f;
-              out[j][0] = nx * inv * 0.5f + 0.5f;
-              out[j][1] = ny * inv * 0.5f + 0.5f;
-              out[j][2] = nz * inv * 0.5f + 0.5f;
+              float nx = scratch[0][j], ny = scratch[1][j], nz = scratch[2][j];
+              unit_or_zero(nx, ny, nz, sign);
+              out[j][0] = nx * 0.5f + 0.5f;
+              out[j][1] = ny * 0.5f + 0.5f;
+              out[j][2] = nz * 0.5f + 0.5f;
               out[j][3] = 1.0f;
             }
             continue;
@@ -520,7 +540,7 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
           if (!s.lit) {
             for (int a = 0; a < 4; ++a) rows[a] = scratch[a];
             planes_of(r, lay.unlit, 4);
-            eval_planes(planes, start, py, n, rows);
+            eval_planes(planes, start + bx, py + by, n, rows);
             const bool colour = job.output == RenderOutput::kColor;
             for (int j = 0; j < n; ++j)
               for (int ch = 0; ch < 4; ++ch) out[j][ch] = colour ? clamp01(scratch[ch][j]) : 0.0f;
@@ -530,7 +550,7 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
           if (s.shading == ShadingMode::kGouraud) {
             for (int a = 0; a < 7; ++a) rows[a] = scratch[a];
             planes_of(r, back ? lay.gouraud_back : lay.gouraud_front, 7);
-            eval_planes(planes, start, py, n, rows);
+            eval_planes(planes, start + bx, py + by, n, rows);
             for (int j = 0; j < n; ++j) {
               for (int ch = 0; ch < 3; ++ch) out[j][ch] = clamp01(scratch[ch][j] + scratch[4 + ch][j]);
               out[j][3] = clamp01(scratch[3][j]);
@@ -550,18 +570,12 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
             float* dst[10] = {k.px + batch,     k.py + batch,    k.pz + batch,     k.nx + batch,
                               k.ny + batch,     k.nz + batch,    k.col[0] + batch, k.col[1] + batch,
                               k.col[2] + batch, k.col[3] + batch};
-            eval_planes(planes, start + done, py, m, dst);
+            eval_planes(planes, start + done + bx, py + by, m, dst);
             const float sign = back ? -1.0f : 1.0f;
             float* __restrict nxp = k.nx + batch;
             float* __restrict nyp = k.ny + batch;
             float* __restrict nzp = k.nz + batch;
-            for (int j = 0; j < m; ++j) {
-              const float len2 = nxp[j] * nxp[j] + nyp[j] * nyp[j] + nzp[j] * nzp[j];
-              const float inv = len2 > 0.0f ? sign / std::sqrt(len2) : 0.0f;
-              nxp[j] *= inv;
-              nyp[j] *= inv;
-              nzp[j] *= inv;
-            }
+            for (int j = 0; j < m; ++j) unit_or_zero(nxp[j], nyp[j], nzp[j], sign);
             for (int j = 0; j < m; ++j)
               ts.batch_pixel[batch + j] = static_cast<std::uint16_t>(i0 + start + done + j);
             batch += m;

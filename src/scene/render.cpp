@@ -84,10 +84,14 @@ void depth_to_grey(const std::vector<float>& depth, const Mat4& clip_from_eye, I
     Vec4 e = eye_from_clip * Vec4{0, 0, 2 * d - 1, 1};
     return e.w != 0 ? -e.z / e.w : 0.0f;
   };
+  // Depths outside [0, 1] (rounding under extreme projective matrices) count as the
+  // nearest or farthest value; non-finite distances are left out of the range.
+  auto covered = [](float d) { return d < 1.0f; };
   float lo = INFINITY, hi = -INFINITY;
   for (float d : depth)
-    if (d < 1.0f) {
-      float z = eye_distance(d);
+    if (covered(d)) {
+      float z = eye_distance(std::max(d, 0.0f));
+      if (!std::isfinite(z)) continue;
       lo = std::min(lo, z);
       hi = std::max(hi, z);
     }
@@ -95,7 +99,8 @@ void depth_to_grey(const std::vector<float>& depth, const Mat4& clip_from_eye, I
   for (int y = 0; y < image.height(); ++y)
     for (int x = 0; x < image.width(); ++x) {
       float d = depth[static_cast<std::size_t>(y) * image.width() + x];
-      float g = d < 1.0f ? (eye_distance(d) - lo) / span : 1.0f;
+      float g = covered(d) ? (eye_distance(std::max(d, 0.0f)) - lo) / span : 1.0f;
+      g = g >= 0.0f ? std::min(g, 1.0f) : (g < 0.0f ? 0.0f : 1.0f);  // NaN: as far
       image.set_pixel(x, y, {g, g, g, 1});
     }
 }
@@ -117,6 +122,7 @@ Image render(const Scene& scene, const RenderOptions& options) {
       scene.camera.clip_from_eye(static_cast<float>(options.width) / static_cast<float>(options.height));
   frame.clear_color_value = options.background;
   frame.output = options.output;
+  frame.tile_size = options.tile_size;
   if (options.progress)
     frame.progress = [&options](int done, int total) { options.progress(static_cast<double>(done) / total); };
 
@@ -192,6 +198,7 @@ void RenderOverrides::apply_to(RenderOptions& o) const {
   if (reflection) o.reflection = *reflection;
   if (viewer) o.viewer = *viewer;
   if (threads) o.threads = *threads;
+  if (tile_size) o.tile_size = *tile_size;
   if (background) o.background = *background;
   if (gamma) o.gamma = *gamma;
   if (two_sided) o.two_sided = *two_sided;

@@ -7,13 +7,12 @@
 #                            display-list memory, read-back offsets
 #   robustness_threads_test  concurrent render() calls and GL contexts (also run under
 #                            ThreadSanitizer: label threads)
-# pipeline_pending_test.cpp holds tests of known pipeline bugs that are not fixed yet;
-# it is not built until they are.
 softlight_test(robustness_cli_test unit cli_robustness_test.cpp)
 target_compile_definitions(robustness_cli_test PRIVATE SOFTLIGHT_CLI="$<TARGET_FILE:softlight_cli>")
 add_dependencies(robustness_cli_test softlight_cli)
 
-softlight_test(robustness_api_test unit geometry_test.cpp limits_test.cpp ../io/allocation_tracker.cpp)
+softlight_test(robustness_api_test unit geometry_test.cpp extreme_outputs_test.cpp limits_test.cpp
+               ../io/allocation_tracker.cpp)
 
 if(TARGET softlight_gl)
   softlight_test(robustness_gl_test gl gl_geometry_test.cpp)

@@ -230,7 +230,11 @@ TEST(CliLimits, PlyTriangleCountBeyondTheMeshLimitIsRefusedBeforeAllocating) {
   const fs::path mesh = dir / "many.ply";
   spit(mesh, header);
   fs::resize_file(mesh, header.size() + 36 + faces * 13);
-  const ChildResult r = run_child({SOFTLIGHT_CLI, "render", mesh.string(), "-o", (dir / "x.png").string()});
+  // Reading 910 MB takes about 5 s here when the machine is otherwise idle.
+  ChildLimits limits;
+  limits.timeout_seconds = 40 * kTimeScale;
+  const ChildResult r =
+      run_child({SOFTLIGHT_CLI, "render", mesh.string(), "-o", (dir / "x.png").string()}, {}, limits);
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("many.ply"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("70000000"), std::string::npos) << r.output;
@@ -294,27 +298,39 @@ TEST(Sha256, MatchesTheStandardsExamples) {
 
 class DemoDeterminism : public ::testing::TestWithParam<std::string> {};
 
-// The tile size is a compile-time constant of the pipeline (kTileSize), so "every tile
-// size" is not varied here.
-TEST_P(DemoDeterminism, SameBytesForOneToEightThreadsAndOnRepeats) {
+// Every demo gives the same PNG bytes for 1 to 8 threads, for every tile size, and on
+// repeated runs.
+TEST_P(DemoDeterminism, SameBytesForOneToEightThreadsEveryTileSizeAndOnRepeats) {
   const std::string demo = GetParam();
   const fs::path dir = scratch("determinism/" + demo);
   ChildLimits limits;
   limits.timeout_seconds = 120 * kTimeScale;
-  std::string reference;
-  auto render = [&](const std::string& threads, const std::string& file) {
+  auto render = [&](const std::string& threads, const std::string& tile, const std::string& file) {
     const fs::path out = dir / file;
-    const ChildResult r = run_child({SOFTLIGHT_CLI, "demo", demo, "-o", out.string(), "--threads", threads, "--quiet"},
-                                    {}, limits);
+    std::vector<std::string> args{SOFTLIGHT_CLI, "demo", demo, "-o", out.string(), "--threads", threads, "--quiet"};
+    if (!tile.empty()) args.insert(args.end(), {"--tile-size", tile});
+    const ChildResult r = run_child(args, {}, limits);
     EXPECT_EQ(r.status, 0) << r.output;
     const std::string hash = softlight::test::sha256_hex(slurp(out));
     fs::remove(out);
     return hash;
   };
-  reference = render("1", "t1.png");
-  for (int t = 2; t <= 8; ++t) EXPECT_EQ(render(std::to_string(t), "t.png"), reference) << demo << " with " << t << " threads";
-  EXPECT_EQ(render("0", "t0.png"), reference) << demo << " with one thread per core";
-  EXPECT_EQ(render("3", "again.png"), reference) << demo << " repeated";
+  const std::string reference = render("1", "", "t1.png");
+  for (int t = 2; t <= 8; ++t)
+    EXPECT_EQ(render(std::to_string(t), "", "t.png"), reference) << demo << " with " << t << " threads";
+  EXPECT_EQ(render("0", "", "t0.png"), reference) << demo << " with one thread per core";
+  for (int size : {8, 16, 32, 64})
+    EXPECT_EQ(render(size == 16 ? "2" : "3", std::to_string(size), "tile.png"), reference)
+        << demo << " with tiles of " << size << " pixels";
+  EXPECT_EQ(render("3", "", "again.png"), reference) << demo << " repeated";
+}
+
+TEST(TileSize, OutsideTheAllowedSizesIsAUsageError) {
+  for (const char* size : {"0", "4", "12", "24", "48", "65", "128", "-8", "x"}) {
+    const ChildResult r = run_child({SOFTLIGHT_CLI, "demo", "-o", "-", "--tile-size", size, "--quiet"});
+    EXPECT_EQ(r.status, 2) << size << ": " << r.output;
+    EXPECT_NE(r.output.find("--tile-size"), std::string::npos) << r.output;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Demos, DemoDeterminism, ::testing::ValuesIn(softlight::demo_names()),

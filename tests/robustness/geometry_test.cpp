@@ -151,8 +151,7 @@ TEST(HostileGeometry, NonFiniteAndHugeMatrices) {
 TEST(HostileGeometry, ProjectiveMatricesGivingWZeroAndNegative) {
   // The model matrix's last row makes w = v x + w0: homogeneous positions at infinity
   // (w = 0 inside the sphere) and behind the eye (w < 0), so clipping at w > 0 creates
-  // vertices with w near 0. (v = 1e6 and 1e30 are in pipeline_pending_test.cpp: their
-  // normal and depth outputs are NaN today.)
+  // vertices with w near 0. (v = 1e6 and 1e30: ExtremeMatrices.*)
   for (float v : {1.0f, -1.0f, 30.0f}) {
     for (float w0 : {0.0f, 1e-30f, -1.0f, 1.0f}) {
       Scene scene = lit_scene();

@@ -327,4 +327,46 @@ TEST(GlLimits, ReadPixelsAddressesBeyondFourGiBWithoutOverflow) {
   munmap(map, bytes);
 }
 
+// Found by fuzz_gl: glLightModelf(GL_LIGHT_MODEL_COLOR_CONTROL, v) with a negative, huge
+// or NaN v once converted the float to GLenum before checking it (undefined behaviour,
+// reported by UBSan). It is GL_INVALID_ENUM, changing nothing. Inputs:
+// tests/data/regress/gl/light_model_color_control_*.
+TEST(GlFloatParameters, LightModelColorControlOutOfRangeFloatIsInvalidEnum) {
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, nullptr);
+  std::vector<std::uint8_t> buffer(4 * 4 * 4);
+  ASSERT_TRUE(OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, 4, 4));
+  for (float v : {-7.0625f, -1.0f, -108.0f, 1e30f, 5e9f, -1e30f, std::numeric_limits<float>::quiet_NaN()}) {
+    glLightModelf(GL_LIGHT_MODEL_COLOR_CONTROL, v);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM)) << v;
+    const GLfloat fv[4] = {v, 0, 0, 0};
+    glLightModelfv(GL_LIGHT_MODEL_COLOR_CONTROL, fv);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM)) << v;
+  }
+  GLint mode = 0;
+  glGetIntegerv(GL_LIGHT_MODEL_COLOR_CONTROL, &mode);
+  EXPECT_EQ(mode, GL_SINGLE_COLOR);
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(ctx);
+}
+
+
+// glPixelStoref rounds its value to an integer; NaN and values beyond GLint's range are
+// GL_INVALID_VALUE rather than an undefined conversion.
+TEST(GlFloatParameters, PixelStorefOutOfRangeIsInvalidValue) {
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, nullptr);
+  std::vector<std::uint8_t> buffer(4 * 4 * 4);
+  ASSERT_TRUE(OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, 4, 4));
+  for (float v : {1e30f, -1e30f, 3e9f, std::numeric_limits<float>::quiet_NaN()}) {
+    glPixelStoref(GL_UNPACK_ROW_LENGTH, v);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE)) << v;
+  }
+  glPixelStoref(GL_UNPACK_ROW_LENGTH, 7.4f);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  GLint row = 0;
+  glGetIntegerv(GL_UNPACK_ROW_LENGTH, &row);
+  EXPECT_EQ(row, 7);
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(ctx);
+}
+
 }  // namespace
