@@ -108,6 +108,11 @@ struct Frame {
   float clear_depth_value = 1.0f;
   // Clears touch only this rectangle when it is not empty (glClear under the scissor test).
   WindowRect clear_rect;
+  // Ambient occlusion: when set, width * height factors in [0, 1] for the target's
+  // pixels (row 0 at the top) that scale the ambient term of every pixel shaded per
+  // pixel (emission is left alone). Pixels shaded per vertex or per face take
+  // colour - (1 - factor) a_m a_scene, the scene-ambient part of their colour.
+  const float* ambient_occlusion = nullptr;
   // Screen tile side in pixels; 0 means kDefaultTileSize (raster/pipeline.hpp lists the
   // sizes allowed: 8, 16, 32, 64). The image does not depend on it.
   int tile_size = 0;

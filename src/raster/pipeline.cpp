@@ -571,6 +571,8 @@ TileState tile_state_of(const DrawState& s) {
   t.back = s.back;
   t.color_material_front = s.color_material;
   t.color_material_back = s.back_color();
+  t.scene_ambient_front = s.front.ambient * s.lighting.scene_ambient;
+  t.scene_ambient_back = s.back.ambient * s.lighting.scene_ambient;
   t.shading = s.shading;
   t.depth_func = s.depth_func;
   t.lit = s.lit;
@@ -783,6 +785,7 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   job.target = target;
   job.depth = depth;
   job.tile_size = ctx.tile_size;
+  job.ambient_occlusion = frame.ambient_occlusion;
   job.tiles_x = ctx.tiles_x;
   job.output = frame.output;
   job.clear_color = frame.clear_color;

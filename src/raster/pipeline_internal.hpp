@@ -50,6 +50,7 @@ constexpr std::uint32_t kNoTriangle = 0xFFFFFFFFu;
 struct TileState {
   const LightingModel* lighting;
   Material front, back;
+  Vec3 scene_ambient_front, scene_ambient_back;  // a_m a_scene of each side
   ColorMaterial color_material_front, color_material_back;
   ShadingMode shading;
   DepthTest depth_func;
@@ -71,6 +72,7 @@ struct TileJob {
   ColorTarget target;
   float* depth;
   int tile_size;  // side of a tile in pixels, <= kMaxTileSize
+  const float* ambient_occlusion;  // Frame::ambient_occlusion
   int tiles_x;
   RenderOutput output;
   bool clear_color, clear_depth;

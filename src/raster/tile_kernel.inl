@@ -390,6 +390,32 @@ void combine(const ShadeScratch& k, int n, bool separate_specular, RenderOutput 
   }
 }
 
+// Scales the ambient terms of a batch by the ambient-occlusion factors of its pixels,
+// leaving emission (the material's, or the colour's under GL_EMISSION colour material)
+// as it is.
+void occlude_ambient(const TileJob& job, int x0, int y0, const Material& material, ColorMaterial cm, int n,
+                     const std::uint16_t* pixel, ShadeScratch& k) {
+  const int width = job.target.width;
+  const float emission[3] = {material.emission.x, material.emission.y, material.emission.z};
+  for (int i = 0; i < n; ++i) {
+    const int px = x0 + pixel[i] % kTileStride, py = y0 + pixel[i] / kTileStride;
+    const float ao = job.ambient_occlusion[static_cast<std::size_t>(py) * width + px];
+    for (int c = 0; c < 3; ++c) {
+      const float e = cm == ColorMaterial::kEmission ? k.col[c][i] : emission[c];
+      k.amb[c][i] = e + (k.amb[c][i] - e) * ao;
+    }
+  }
+}
+
+// Pixels lit per vertex or per face: the scene-ambient part a_m a_scene of their colour
+// is scaled by the occlusion factor (the rest of the ambient term is not known per pixel).
+void occlude_colors(const TileJob& job, int x, int y, int n, Vec3 scene_ambient, float (*out)[4]) {
+  const float* ao = job.ambient_occlusion + static_cast<std::size_t>(y) * job.target.width + x;
+  const float a[3] = {scene_ambient.x, scene_ambient.y, scene_ambient.z};
+  for (int j = 0; j < n; ++j)
+    for (int c = 0; c < 3; ++c) out[j][c] = clamp01(out[j][c] - (1.0f - ao[j]) * a[c]);
+}
+
 }  // namespace
 
 void run_tile(const TileJob& job, int tile, TileScratch& ts) {
@@ -457,8 +483,10 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
       terms.specular[c] = k.spe[c];
     }
     terms.alpha = k.alpha;
-    shade(*s.lighting, batch_back ? s.back : s.front,
-          batch_back ? s.color_material_back : s.color_material_front, pts, terms);
+    const Material& material = batch_back ? s.back : s.front;
+    const ColorMaterial cm = batch_back ? s.color_material_back : s.color_material_front;
+    shade(*s.lighting, material, cm, pts, terms);
+    if (job.ambient_occlusion) occlude_ambient(job, x0, y0, material, cm, batch, ts.batch_pixel, k);
     combine(k, batch, s.separate_specular, job.output, ts.batch_pixel, ts.color);
     batch = 0;
   };
@@ -535,6 +563,10 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
             c[3] = clamp01(r.flat[3]);
             for (int j = 0; j < n; ++j)
               for (int ch = 0; ch < 4; ++ch) out[j][ch] = c[ch];
+            if (job.ambient_occlusion && s.lit && job.output != RenderOutput::kDiffuse &&
+                job.output != RenderOutput::kSpecular)
+              occlude_colors(job, x0 + start, y0 + py, n,
+                             r.back && s.two_sided ? s.scene_ambient_back : s.scene_ambient_front, out);
             continue;
           }
           if (!s.lit) {
@@ -555,6 +587,10 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
               for (int ch = 0; ch < 3; ++ch) out[j][ch] = clamp01(scratch[ch][j] + scratch[4 + ch][j]);
               out[j][3] = clamp01(scratch[3][j]);
             }
+            if (job.ambient_occlusion && job.output != RenderOutput::kDiffuse &&
+                job.output != RenderOutput::kSpecular)
+              occlude_colors(job, x0 + start, y0 + py, n, back ? s.scene_ambient_back : s.scene_ambient_front,
+                             out);
             continue;
           }
           // Phong: interpolate position, normal and colour; renormalize; light per pixel.
