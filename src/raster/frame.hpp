@@ -15,6 +15,7 @@
 #include "softlight/material.hpp"
 #include "softlight/math.hpp"
 #include "softlight/render.hpp"
+#include "softlight/texture.hpp"
 
 namespace softlight {
 
@@ -22,6 +23,39 @@ namespace softlight {
 struct WindowRect {
   int x = 0, y = 0;
   int width = 0, height = 0;
+};
+
+// One texture as a draw samples it. The texture must outlive the render.
+struct TextureBinding {
+  const Texture* texture = nullptr;  // null or empty: this map is off
+  SamplerState sampler;
+  float lod_bias = 0.0f;  // added to the level of detail (GL_TEXTURE_LOD_BIAS)
+  bool on() const { return texture != nullptr && !texture->empty(); }
+};
+
+// The textures of a draw, applied per pixel in every shading mode (texture
+// coordinates are interpolated perspective-correct), in this order:
+//   primary  = (lit or vertex) colour, with emission e replaced by e * emission texel
+//   primary  = tex_env(color_env, clamp(primary), color texel)    (GL's texturing)
+//   alpha   *= alpha texel's red channel
+//   specular = specular * specular texel (RGB); needs separate specular to be kept apart
+//   result   = clamp(primary + specular)
+// `normal` (tangent-space RGB, 0.5 = 0) and `bump` (height in the red channel) change
+// the shading normal; they need per-pixel lighting and tangents (DrawGeometry) and
+// are ignored in Gouraud and flat shading, which light the vertex normals.
+struct DrawTextures {
+  TextureBinding color;  // GL_TEXTURE_2D, or a material's diffuse map (map_Kd)
+  TexEnvMode color_env = TexEnvMode::kModulate;
+  TextureBinding specular;  // map_Ks
+  TextureBinding emission;  // map_Ke
+  TextureBinding alpha;     // map_d
+  TextureBinding normal;    // normal map
+  TextureBinding bump;      // bump (height) map, map_Bump
+  float bump_scale = 1.0f;  // height difference between neighbouring texels, times this
+  bool any() const {
+    return color.on() || specular.on() || emission.on() || alpha.on() || normal.on() || bump.on();
+  }
+  bool perturbs_normals() const { return normal.on() || bump.on(); }
 };
 
 // Everything about how a draw is lit and tested that is fixed for the whole draw.
@@ -54,6 +88,7 @@ struct DrawState {
   float line_width = 1.0f;        // lines: width in pixels (glLineWidth)
   bool scissor_test = false;      // discard pixels outside `scissor` (GL_SCISSOR_TEST)
   WindowRect scissor;
+  DrawTextures textures;
 };
 
 enum class Primitive {
@@ -77,6 +112,10 @@ struct DrawGeometry {
   std::span<const Vec3> normals;
   std::span<const Vec4> colors;
   std::span<const Vec2> texcoords;
+  // Per-vertex tangents for normal and bump maps: xyz along increasing u in model
+  // space, w = +1 or -1 the handedness (bitangent = w * cross(normal, tangent)).
+  // Empty, or one per position.
+  std::span<const Vec4> tangents;
   std::span<const std::uint32_t> indices;
 };
 
@@ -84,6 +123,8 @@ struct Draw {
   DrawGeometry geometry;
   Mat4 eye_from_model;
   Mat3 eye_from_model_normal;  // inverse-transpose of eye_from_model's upper 3x3
+  // Applied to (u, v, 0, 1) per vertex, then divided by its w (GL's texture matrix).
+  Mat4 texture_matrix = Mat4::identity();
   std::uint32_t state = 0;     // index into Frame::states
 };
 
