@@ -40,6 +40,16 @@ void generate_smooth_normals(Mesh& mesh, NormalWeighting weighting = NormalWeigh
 // the face normal normalize((p1 - p0) x (p2 - p0)). Texcoords and colours are kept.
 void generate_flat_normals(Mesh& mesh);
 
+// Per-vertex tangents for normal and bump maps: xyz the direction of increasing u on
+// the surface, made orthogonal to the vertex normal and normalized; w = +1 or -1 the
+// handedness, so that bitangent = w * cross(normal, tangent) points along increasing v.
+// Face tangents come from the positions and texture coordinates of each triangle
+// (the solution of dp = T du + B dv over its edges), summed per vertex by index. A
+// vertex without a usable tangent (no texture coordinates, or degenerate uv) gets any
+// unit vector orthogonal to its normal, w = +1. Needs normals; texcoords may be empty
+// (then every vertex gets such a fallback).
+std::vector<Vec4> generate_tangents(const Mesh& mesh);
+
 // Procedural shapes, centred on the origin, with smooth normals (flat for the cube's
 // faces and the caps) and texture coordinates in [0, 1] with v = 0 at the bottom (the
 // OpenGL convention): u grows counter-clockwise around +y, v grows with y. Invalid

@@ -11,14 +11,46 @@
 #include "softlight/material.hpp"
 #include "softlight/mesh.hpp"
 #include "softlight/render.hpp"
+#include "softlight/texture.hpp"
 
 namespace softlight {
+
+// A texture as a material uses it. Texels are linear values: colour maps loaded for an
+// sRGB output are decoded from sRGB (ColorSpace::kSrgb), data maps never are.
+struct TextureMap {
+  std::shared_ptr<const Texture> texture;  // null: no map
+  // Repeat, trilinear filtering by default.
+  SamplerState sampler{TextureWrap::kRepeat, TextureWrap::kRepeat, TextureFilter::kLinearMipmapLinear,
+                       TextureFilter::kLinear};
+  bool on() const { return texture && !texture->empty(); }
+};
+
+// Texture maps of a material (docs/textures.md). Texture coordinates come from the
+// mesh; a mesh without them is drawn without its maps.
+//   diffuse:  modulates the lit colour before the specular term is added (GL_MODULATE
+//             with separate specular; a textured material always keeps specular apart)
+//   specular: multiplies the specular term (RGB)
+//   emission: multiplies the emission colour
+//   alpha:    multiplies alpha by its red channel
+//   normal:   tangent-space normals, 8-bit (128, 128, 255) being the unperturbed normal
+//   bump:     heights in the red channel; bump_scale times the difference of heights one
+//             texel apart tilts the normal
+// Normal and bump maps need per-pixel (Phong) shading; Gouraud and flat shading light
+// the mesh's own normals and ignore them.
+struct MaterialMaps {
+  TextureMap diffuse, specular, emission, alpha, normal, bump;
+  float bump_scale = 1.0f;
+  bool any() const {
+    return diffuse.on() || specular.on() || emission.on() || alpha.on() || normal.on() || bump.on();
+  }
+};
 
 struct Object {
   std::shared_ptr<const Mesh> mesh;
   Material material;
   // Material of back faces when RenderOptions::two_sided is set; `material` otherwise.
   std::optional<Material> back_material;
+  MaterialMaps maps;  // both sides
   Mat4 world_from_model = Mat4::identity();
 };
 

@@ -152,3 +152,58 @@ void generate_flat_normals(Mesh& mesh) {
 }
 
 }  // namespace softlight
+
+namespace softlight {
+
+namespace {
+
+// A unit vector orthogonal to the unit vector n.
+Vec3 any_orthogonal(Vec3 n) {
+  const Vec3 axis = std::fabs(n.x) < 0.9f ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 t = axis - n * dot(axis, n);
+  const float len = length(t);
+  return len > 0.0f ? t * (1.0f / len) : Vec3{1, 0, 0};
+}
+
+}  // namespace
+
+std::vector<Vec4> generate_tangents(const Mesh& mesh) {
+  const std::size_t nv = mesh.positions.size();
+  std::vector<Vec3> tan(nv, Vec3{0, 0, 0}), bit(nv, Vec3{0, 0, 0});
+  const bool uv = mesh.texcoords.size() == nv;
+  for (std::size_t t = 0; uv && t + 2 < mesh.indices.size(); t += 3) {
+    const std::uint32_t i[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
+    const Vec3 e1 = mesh.positions[i[1]] - mesh.positions[i[0]];
+    const Vec3 e2 = mesh.positions[i[2]] - mesh.positions[i[0]];
+    const Vec2 d1 = mesh.texcoords[i[1]] - mesh.texcoords[i[0]];
+    const Vec2 d2 = mesh.texcoords[i[2]] - mesh.texcoords[i[0]];
+    const float det = d1.x * d2.y - d2.x * d1.y;
+    if (!(std::fabs(det) > 1e-20f) || !std::isfinite(det)) continue;
+    const float r = 1.0f / det;
+    // e1 = T d1.u + B d1.v, e2 = T d2.u + B d2.v.
+    const Vec3 T = (e1 * d2.y - e2 * d1.y) * r;
+    const Vec3 B = (e2 * d1.x - e1 * d2.x) * r;
+    if (!std::isfinite(T.x + T.y + T.z + B.x + B.y + B.z)) continue;
+    for (std::uint32_t k : i) {
+      tan[k] = tan[k] + T;
+      bit[k] = bit[k] + B;
+    }
+  }
+  std::vector<Vec4> out(nv);
+  for (std::size_t v = 0; v < nv; ++v) {
+    const Vec3 n = mesh.normals.size() == nv ? normalize(mesh.normals[v]) : Vec3{0, 0, 1};
+    Vec3 t = tan[v] - n * dot(n, tan[v]);
+    const float len = length(t);
+    if (!(len > 1e-12f) || !std::isfinite(len)) {
+      const Vec3 f = any_orthogonal(n);
+      out[v] = {f.x, f.y, f.z, 1.0f};
+      continue;
+    }
+    t = t * (1.0f / len);
+    const float w = dot(cross(n, t), bit[v]) < 0.0f ? -1.0f : 1.0f;
+    out[v] = {t.x, t.y, t.z, w};
+  }
+  return out;
+}
+
+}  // namespace softlight

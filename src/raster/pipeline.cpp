@@ -153,8 +153,18 @@ void run_vertices(const Frame& frame, const Draw& draw, int begin, int end, Vert
     v.color[2] = c.z;
     v.color[3] = c.w;
     if (!g.texcoords.empty()) {
-      v.uv[0] = g.texcoords[i].x;
-      v.uv[1] = g.texcoords[i].y;
+      const Vec4 t = draw.texture_matrix * Vec4{g.texcoords[i].x, g.texcoords[i].y, 0.0f, 1.0f};
+      const float inv_q = t.w != 0.0f ? 1.0f / t.w : 1.0f;
+      v.uv[0] = t.x * inv_q;
+      v.uv[1] = t.y * inv_q;
+    }
+    if (!g.tangents.empty()) {
+      const Vec4 t = g.tangents[i];
+      const Vec4 e = draw.eye_from_model * Vec4{t.x, t.y, t.z, 0.0f};
+      v.tangent[0] = e.x;
+      v.tangent[1] = e.y;
+      v.tangent[2] = e.z;
+      v.tangent[3] = t.w < 0.0f ? -1.0f : 1.0f;
     }
   }
   if (needs_vertex_lighting(s, g.primitive)) light_vertices(s, frame.output, out, end - begin, scratch);
@@ -567,6 +577,7 @@ const TileFn kRunTile = pick_tile_kernel();
 TileState tile_state_of(const DrawState& s) {
   TileState t;
   t.lighting = &s.lighting;
+  t.textures = s.textures.any() ? &s.textures : nullptr;
   t.front = s.front;
   t.back = s.back;
   t.color_material_front = s.color_material;
@@ -608,7 +619,7 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
     const DrawGeometry& g = d.geometry;
     const std::size_t nv = g.vertex_count();
     if ((!g.normals.empty() && g.normals.size() != nv) || (!g.colors.empty() && g.colors.size() != nv) ||
-        (!g.texcoords.empty() && g.texcoords.size() != nv) ||
+        (!g.texcoords.empty() && g.texcoords.size() != nv) || (!g.tangents.empty() && g.tangents.size() != nv) ||
         g.indices.size() % vertices_per(g.primitive) != 0)
       throw Error("draw has inconsistent vertex attributes");
     for (std::uint32_t i : g.indices)

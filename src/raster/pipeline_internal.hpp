@@ -25,7 +25,8 @@ struct VertexOut {
   float lit_spec[3];  // front secondary colour (separate specular), clamped
   float back_lit[4];  // the same for back faces under two-sided lighting
   float back_lit_spec[3];
-  float uv[2];
+  float uv[2];       // texture coordinates after the texture matrix
+  float tangent[4];  // eye-space tangent (xyz) and handedness (w), for normal and bump maps
 };
 constexpr int kVertexFloats = sizeof(VertexOut) / sizeof(float);
 static_assert(sizeof(VertexOut) == kVertexFloats * sizeof(float));
@@ -49,6 +50,7 @@ constexpr std::uint32_t kNoTriangle = 0xFFFFFFFFu;
 // What the tile stage needs of a DrawState, flattened.
 struct TileState {
   const LightingModel* lighting;
+  const DrawTextures* textures;  // null when the draw has no texture on
   Material front, back;
   Vec3 scene_ambient_front, scene_ambient_back;  // a_m a_scene of each side
   ColorMaterial color_material_front, color_material_back;
@@ -88,6 +90,8 @@ struct ShadeScratch {
   float nx[kCapacity], ny[kCapacity], nz[kCapacity];
   float col[4][kCapacity];
   float amb[3][kCapacity], dif[3][kCapacity], spe[3][kCapacity], alpha[kCapacity];
+  // Texture coordinates and their screen-space derivatives, for textured draws.
+  float u[kCapacity], v[kCapacity], dudx[kCapacity], dvdx[kCapacity], dudy[kCapacity], dvdy[kCapacity];
 };
 
 // Tile scratch is laid out for the largest tile: pixel (x, y) of a tile at

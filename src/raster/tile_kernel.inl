@@ -264,7 +264,7 @@ void store_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& t
 //   f = sum(l_i f_i / w_i) / sum(l_i / w_i),
 // a ratio of two affine functions. Up to kMaxAttributes attributes share the
 // denominator plane.
-constexpr int kMaxAttributes = 12;
+constexpr int kMaxAttributes = 16;
 
 struct Planes {
   float q[3];  // sum(l_i / w_i) = q[0] + q[1] x + q[2] y
@@ -336,28 +336,170 @@ void eval_planes(const Planes& p, int x0, int y, int n, float* const* out) {
   }
 }
 
+// Texture coordinates of n pixels from the planes' attributes a_u and a_u + 1, with
+// their analytic screen-space derivatives: for u = F / Q (both affine in x and y),
+// du/dx = (F_x - u Q_x) / Q, and likewise for y.
+void eval_uv(const Planes& p, int a_u, int x0, int y, int n, float* __restrict u, float* __restrict v,
+             float* __restrict dudx, float* __restrict dvdx, float* __restrict dudy, float* __restrict dvdy) {
+  const float cy = static_cast<float>(y) + 0.5f;
+  const float q_row = p.q[1] * cy + p.q[2];
+  const float* fu = p.f[a_u];
+  const float* fv = p.f[a_u + 1];
+  const float u_row = fu[1] * cy + fu[2], v_row = fv[1] * cy + fv[2];
+  for (int j = 0; j < n; ++j) {
+    const float cx = static_cast<float>(x0 + j) + 0.5f;
+    const float rq = 1.0f / (p.q[0] * cx + q_row);
+    const float uu = (fu[0] * cx + u_row) * rq, vv = (fv[0] * cx + v_row) * rq;
+    u[j] = uu;
+    v[j] = vv;
+    dudx[j] = (fu[0] - uu * p.q[0]) * rq;
+    dvdx[j] = (fv[0] - vv * p.q[0]) * rq;
+    dudy[j] = (fu[1] - uu * p.q[1]) * rq;
+    dvdy[j] = (fv[1] - vv * p.q[1]) * rq;
+  }
+}
+
+constexpr int kTexBatch = ShadeScratch::kCapacity;
+
+// Samples one map for n pixels into rgba[4][n].
+void sample_map(const TextureBinding& b, int n, const float* u, const float* v, const float* dudx,
+                const float* dvdx, const float* dudy, const float* dvdy, float (*rgba)[kTexBatch]) {
+  // Lambda picks the level, and without mipmaps still decides between the
+  // magnification and minification filters.
+  float lod[kTexBatch];
+  texture_lod_batch(*b.texture, n, dudx, dvdx, dudy, dvdy, b.lod_bias, lod);
+  sample_batch(*b.texture, b.sampler, n, u, v, lod, TexelBatch{rgba[0], rgba[1], rgba[2], rgba[3]});
+}
+
+// The texture stage of DrawTextures for n fragments: prim (RGBA, the lit or vertex
+// colour, unclamped or clamped), spec (RGB, the colour added after texturing) and the
+// fragments' texture coordinates; writes the final colours to out[pixel[j]] (or
+// out[j] when pixel is null). `emission` is the material emission that emission maps
+// scale (zero for unlit draws).
+void texture_fragments(const DrawTextures& t, Vec3 emission, int n, float* const* prim, float* const* spec,
+                       const float* u, const float* v, const float* dudx, const float* dvdx, const float* dudy,
+                       const float* dvdy, const std::uint16_t* pixel, float (*out)[4]) {
+  float tex[4][kTexBatch];
+  if (t.emission.on()) {
+    sample_map(t.emission, n, u, v, dudx, dvdx, dudy, dvdy, tex);
+    const float e[3] = {emission.x, emission.y, emission.z};
+    for (int c = 0; c < 3; ++c)
+      for (int j = 0; j < n; ++j) prim[c][j] += e[c] * (tex[c][j] - 1.0f);
+  }
+  for (int c = 0; c < 4; ++c)
+    for (int j = 0; j < n; ++j) prim[c][j] = clamp01(prim[c][j]);
+  if (t.color.on()) {
+    sample_map(t.color, n, u, v, dudx, dvdx, dudy, dvdy, tex);
+    const TextureBaseFormat format = t.color.texture->base_format();
+    for (int j = 0; j < n; ++j) {
+      const Vec4 r = tex_env(t.color_env, {prim[0][j], prim[1][j], prim[2][j], prim[3][j]},
+                             {tex[0][j], tex[1][j], tex[2][j], tex[3][j]}, format);
+      prim[0][j] = r.x, prim[1][j] = r.y, prim[2][j] = r.z, prim[3][j] = r.w;
+    }
+  }
+  if (t.alpha.on()) {
+    sample_map(t.alpha, n, u, v, dudx, dvdx, dudy, dvdy, tex);
+    for (int j = 0; j < n; ++j) prim[3][j] *= tex[0][j];
+  }
+  if (t.specular.on()) {
+    sample_map(t.specular, n, u, v, dudx, dvdx, dudy, dvdy, tex);
+    for (int c = 0; c < 3; ++c)
+      for (int j = 0; j < n; ++j) spec[c][j] *= tex[c][j];
+  }
+  for (int j = 0; j < n; ++j) {
+    float* o = out[pixel ? pixel[j] : j];
+    for (int c = 0; c < 3; ++c) o[c] = clamp01(prim[c][j] + spec[c][j]);
+    o[3] = clamp01(prim[3][j]);
+  }
+}
+
+// Tangent-space normal of an 8-bit normal-map texel: (255 t - 128) / 127 per channel,
+// so the stored (128, 128, 255) is exactly (0, 0, 1).
+[[gnu::always_inline]] inline float unpack_normal(float t) {
+  const float n = (t * 255.0f - 128.0f) * (1.0f / 127.0f);
+  return n < -1.0f ? -1.0f : (n > 1.0f ? 1.0f : n);
+}
+
+// Perturbs the n unit normals (nx, ny, nz) by the draw's normal and bump maps, in the
+// frame of the interpolated tangent (tx, ty, tz, handedness tw). A tangent-space
+// normal of exactly (0, 0, 1) leaves a normal exactly as it was.
+void perturb_normals(const DrawTextures& t, int n, float* nx, float* ny, float* nz, const float* tx,
+                     const float* ty, const float* tz, const float* tw, const float* u, const float* v,
+                     const float* dudx, const float* dvdx, const float* dudy, const float* dvdy) {
+  float ts[3][kTexBatch];
+  float tex[4][kTexBatch];
+  for (int j = 0; j < n; ++j) ts[0][j] = 0.0f, ts[1][j] = 0.0f, ts[2][j] = 1.0f;
+  if (t.normal.on()) {
+    sample_map(t.normal, n, u, v, dudx, dvdx, dudy, dvdy, tex);
+    for (int c = 0; c < 3; ++c)
+      for (int j = 0; j < n; ++j) ts[c][j] = unpack_normal(tex[c][j]);
+  }
+  if (t.bump.on()) {
+    // Central differences of the height one texel of level 0 apart, in texel units.
+    const float du = 1.0f / static_cast<float>(t.bump.texture->width());
+    const float dv = 1.0f / static_cast<float>(t.bump.texture->height());
+    float uu[kTexBatch], vv[kTexBatch], h[4][kTexBatch];
+    const float offsets[4][2] = {{du, 0}, {-du, 0}, {0, dv}, {0, -dv}};
+    for (int k = 0; k < 4; ++k) {
+      for (int j = 0; j < n; ++j) uu[j] = u[j] + offsets[k][0], vv[j] = v[j] + offsets[k][1];
+      sample_map(t.bump, n, uu, vv, dudx, dvdx, dudy, dvdy, tex);
+      for (int j = 0; j < n; ++j) h[k][j] = tex[0][j];
+    }
+    const float s = t.bump_scale * 0.5f;
+    for (int j = 0; j < n; ++j) {
+      // The height field's normal (-dh/du, -dh/dv, 1), tilting the mapped normal.
+      const float gx = -s * (h[0][j] - h[1][j]), gy = -s * (h[2][j] - h[3][j]);
+      ts[0][j] += gx * ts[2][j];
+      ts[1][j] += gy * ts[2][j];
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    const float Nx = nx[j], Ny = ny[j], Nz = nz[j];
+    // Tangent made orthogonal to the normal, then the bitangent with the handedness.
+    float Tx = tx[j], Ty = ty[j], Tz = tz[j];
+    const float d = Tx * Nx + Ty * Ny + Tz * Nz;
+    Tx -= d * Nx, Ty -= d * Ny, Tz -= d * Nz;
+    unit_or_zero(Tx, Ty, Tz, 1.0f);
+    const float w = tw[j] < 0.0f ? -1.0f : 1.0f;
+    const float Bx = w * (Ny * Tz - Nz * Ty), By = w * (Nz * Tx - Nx * Tz), Bz = w * (Nx * Ty - Ny * Tx);
+    const float a = ts[0][j], b = ts[1][j], c = ts[2][j];
+    float mx = a * Tx + b * Bx + c * Nx, my = a * Ty + b * By + c * Ny, mz = a * Tz + b * Bz + c * Nz;
+    unit_or_zero(mx, my, mz, 1.0f);
+    const bool flat = a == 0.0f && b == 0.0f && c > 0.0f;
+    nx[j] = flat ? Nx : mx;
+    ny[j] = flat ? Ny : my;
+    nz[j] = flat ? Nz : mz;
+  }
+}
+
 int off(const float* member, const VertexOut& base) {
   return static_cast<int>(member - reinterpret_cast<const float*>(&base));
 }
 
-// Attribute layouts for each kind of shading.
+// Attribute layouts for each kind of shading. Textured variants append the texture
+// coordinates (and, for normal and bump maps, the tangent).
 struct Layouts {
-  int phong[10];  // eye position, normal, colour
+  int phong[16];  // eye position, normal, colour, uv, tangent
   int normal[3];
-  int unlit[4];
-  int gouraud_front[7];  // primary RGBA, secondary RGB
-  int gouraud_back[7];
+  int unlit[6];          // colour, uv
+  int gouraud_front[9];  // primary RGBA, secondary RGB, uv
+  int gouraud_back[9];
+  int uv[2];
+  static constexpr int kPhong = 10, kPhongUv = 12, kPhongTangent = 16, kUnlit = 4, kGouraud = 7;
   Layouts() {
     VertexOut v{};
     for (int k = 0; k < 3; ++k) phong[k] = off(&v.eye[k], v);
     for (int k = 0; k < 3; ++k) phong[3 + k] = off(&v.normal[k], v);
     for (int k = 0; k < 4; ++k) phong[6 + k] = off(&v.color[k], v);
+    for (int k = 0; k < 2; ++k) phong[10 + k] = off(&v.uv[k], v);
+    for (int k = 0; k < 4; ++k) phong[12 + k] = off(&v.tangent[k], v);
     for (int k = 0; k < 3; ++k) normal[k] = off(&v.normal[k], v);
     for (int k = 0; k < 4; ++k) unlit[k] = off(&v.color[k], v);
     for (int k = 0; k < 4; ++k) gouraud_front[k] = off(&v.lit[k], v);
     for (int k = 0; k < 3; ++k) gouraud_front[4 + k] = off(&v.lit_spec[k], v);
     for (int k = 0; k < 4; ++k) gouraud_back[k] = off(&v.back_lit[k], v);
     for (int k = 0; k < 3; ++k) gouraud_back[4 + k] = off(&v.back_lit_spec[k], v);
+    for (int k = 0; k < 2; ++k) uv[k] = unlit[4 + k] = gouraud_front[7 + k] = gouraud_back[7 + k] = off(&v.uv[k], v);
   }
 };
 
@@ -487,24 +629,52 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
     const ColorMaterial cm = batch_back ? s.color_material_back : s.color_material_front;
     shade(*s.lighting, material, cm, pts, terms);
     if (job.ambient_occlusion) occlude_ambient(job, x0, y0, material, cm, batch, ts.batch_pixel, k);
-    combine(k, batch, s.separate_specular, job.output, ts.batch_pixel, ts.color);
+    if (s.textures && job.output == RenderOutput::kColor) {
+      // Primary colour into amb (and alpha), the colour added after texturing into spe.
+      for (int c = 0; c < 3; ++c)
+        for (int i = 0; i < batch; ++i) {
+          const float primary = k.amb[c][i] + k.dif[c][i];
+          k.amb[c][i] = s.separate_specular ? primary : primary + k.spe[c][i];
+          k.spe[c][i] = s.separate_specular ? k.spe[c][i] : 0.0f;
+        }
+      float* prim[4] = {k.amb[0], k.amb[1], k.amb[2], k.alpha};
+      float* spec[3] = {k.spe[0], k.spe[1], k.spe[2]};
+      texture_fragments(*s.textures, material.emission, batch, prim, spec, k.u, k.v, k.dudx, k.dvdx, k.dudy,
+                        k.dvdy, ts.batch_pixel, ts.color);
+    } else {
+      combine(k, batch, s.separate_specular, job.output, ts.batch_pixel, ts.color);
+    }
     batch = 0;
   };
 
   Planes planes;
   const Record* planes_for = nullptr;
   const int* planes_layout = nullptr;
+  int planes_count = 0;
   // Planes depend only on the record and the attributes: rows of the same triangle
   // reuse them.
   auto planes_of = [&](const Record& r, const int* layout, int count) {
-    if (planes_for != &r || planes_layout != layout) {
+    if (planes_for != &r || planes_layout != layout || planes_count != count) {
       make_planes(r, ox, oy, layout, count, planes);
       planes_for = &r;
       planes_layout = layout;
+      planes_count = count;
     }
   };
   float scratch[kMaxAttributes][kMaxTileSize];
   float* rows[kMaxAttributes];
+  // Texture coordinates and derivatives of a run (shading per vertex or face).
+  float run_uv[6][kMaxTileSize];
+  float zero_spec[3][kMaxTileSize] = {};
+  // Textures a run: prim and spec as the texture stage takes them, uv from the planes'
+  // attribute a_u; writes `out`.
+  auto texture_run = [&](const TileState& s, Vec3 emission, int a_u, int start, int py, int n, float* const* prim,
+                         float* const* spec, float(*out)[4]) {
+    eval_uv(planes, a_u, start + bx, py + by, n, run_uv[0], run_uv[1], run_uv[2], run_uv[3], run_uv[4],
+            run_uv[5]);
+    texture_fragments(*s.textures, emission, n, prim, spec, run_uv[0], run_uv[1], run_uv[2], run_uv[3],
+                      run_uv[4], run_uv[5], nullptr, out);
+  };
   // Shade triangle by triangle, in submission order, over the pixels each one won: the
   // interpolation planes are made once per triangle and tile. The order does not change
   // any value (each pixel is computed on its own), so images stay bit-identical.
@@ -557,16 +727,41 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
             }
             continue;
           }
-          if (s.shading == ShadingMode::kFlat) {
+          const bool textured = s.textures && job.output == RenderOutput::kColor;
+          if (s.shading == ShadingMode::kFlat && textured) {
+            planes_of(r, lay.uv, 2);
+            for (int ch = 0; ch < 4; ++ch)
+              for (int j = 0; j < n; ++j) scratch[ch][j] = r.flat[ch];
+            for (int ch = 0; ch < 3; ++ch)
+              for (int j = 0; j < n; ++j) scratch[4 + ch][j] = r.flat_spec[ch];
+            float* prim[4] = {scratch[0], scratch[1], scratch[2], scratch[3]};
+            float* spec[3] = {scratch[4], scratch[5], scratch[6]};
+            const bool back_face = r.back && s.two_sided;
+            texture_run(s, s.lit ? (back_face ? s.back : s.front).emission : Vec3{}, 0, start, py, n, prim, spec,
+                        out);
+          } else if (s.shading == ShadingMode::kFlat) {
             float c[4];
             for (int ch = 0; ch < 3; ++ch) c[ch] = clamp01(r.flat[ch] + r.flat_spec[ch]);
             c[3] = clamp01(r.flat[3]);
             for (int j = 0; j < n; ++j)
               for (int ch = 0; ch < 4; ++ch) out[j][ch] = c[ch];
+          }
+          if (s.shading == ShadingMode::kFlat) {
             if (job.ambient_occlusion && s.lit && job.output != RenderOutput::kDiffuse &&
                 job.output != RenderOutput::kSpecular)
               occlude_colors(job, x0 + start, y0 + py, n,
                              r.back && s.two_sided ? s.scene_ambient_back : s.scene_ambient_front, out);
+            continue;
+          }
+          if (!s.lit && textured) {
+            for (int a = 0; a < 4; ++a) rows[a] = scratch[a];
+            planes_of(r, lay.unlit, 6);
+            planes.count = 4;
+            eval_planes(planes, start + bx, py + by, n, rows);
+            planes.count = 6;
+            float* prim[4] = {scratch[0], scratch[1], scratch[2], scratch[3]};
+            float* spec[3] = {zero_spec[0], zero_spec[1], zero_spec[2]};
+            texture_run(s, Vec3{}, 4, start, py, n, prim, spec, out);
             continue;
           }
           if (!s.lit) {
@@ -581,11 +776,19 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
           const bool back = r.back && s.two_sided;
           if (s.shading == ShadingMode::kGouraud) {
             for (int a = 0; a < 7; ++a) rows[a] = scratch[a];
-            planes_of(r, back ? lay.gouraud_back : lay.gouraud_front, 7);
+            planes_of(r, back ? lay.gouraud_back : lay.gouraud_front, textured ? 9 : 7);
+            planes.count = 7;
             eval_planes(planes, start + bx, py + by, n, rows);
-            for (int j = 0; j < n; ++j) {
-              for (int ch = 0; ch < 3; ++ch) out[j][ch] = clamp01(scratch[ch][j] + scratch[4 + ch][j]);
-              out[j][3] = clamp01(scratch[3][j]);
+            planes.count = textured ? 9 : 7;
+            if (textured) {
+              float* prim[4] = {scratch[0], scratch[1], scratch[2], scratch[3]};
+              float* spec[3] = {scratch[4], scratch[5], scratch[6]};
+              texture_run(s, (back ? s.back : s.front).emission, 7, start, py, n, prim, spec, out);
+            } else {
+              for (int j = 0; j < n; ++j) {
+                for (int ch = 0; ch < 3; ++ch) out[j][ch] = clamp01(scratch[ch][j] + scratch[4 + ch][j]);
+                out[j][3] = clamp01(scratch[3][j]);
+              }
             }
             if (job.ambient_occlusion && job.output != RenderOutput::kDiffuse &&
                 job.output != RenderOutput::kSpecular)
@@ -594,7 +797,10 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
             continue;
           }
           // Phong: interpolate position, normal and colour; renormalize; light per pixel.
-          planes_of(r, lay.phong, 10);
+          const bool maps = s.textures != nullptr;
+          const bool bumps = maps && s.textures->perturbs_normals();
+          planes_of(r, lay.phong, bumps ? Layouts::kPhongTangent : (maps ? Layouts::kPhongUv : Layouts::kPhong));
+          float tangent[4][kMaxTileSize];
           int done = 0;
           while (done < n) {
             if (batch > 0 &&
@@ -603,15 +809,24 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
             batch_state = state_index;
             batch_back = back;
             const int m = std::min(n - done, ShadeScratch::kCapacity - batch);
-            float* dst[10] = {k.px + batch,     k.py + batch,    k.pz + batch,     k.nx + batch,
-                              k.ny + batch,     k.nz + batch,    k.col[0] + batch, k.col[1] + batch,
-                              k.col[2] + batch, k.col[3] + batch};
+            float* dst[16] = {k.px + batch,     k.py + batch,     k.pz + batch,     k.nx + batch,
+                              k.ny + batch,     k.nz + batch,     k.col[0] + batch, k.col[1] + batch,
+                              k.col[2] + batch, k.col[3] + batch, k.u + batch,      k.v + batch,
+                              tangent[0],       tangent[1],       tangent[2],       tangent[3]};
             eval_planes(planes, start + done + bx, py + by, m, dst);
             const float sign = back ? -1.0f : 1.0f;
             float* __restrict nxp = k.nx + batch;
             float* __restrict nyp = k.ny + batch;
             float* __restrict nzp = k.nz + batch;
             for (int j = 0; j < m; ++j) unit_or_zero(nxp[j], nyp[j], nzp[j], sign);
+            if (maps) {
+              eval_uv(planes, 10, start + done + bx, py + by, m, k.u + batch, k.v + batch, k.dudx + batch,
+                      k.dvdx + batch, k.dudy + batch, k.dvdy + batch);
+              if (bumps)
+                perturb_normals(*s.textures, m, nxp, nyp, nzp, tangent[0], tangent[1], tangent[2], tangent[3],
+                                k.u + batch, k.v + batch, k.dudx + batch, k.dvdx + batch, k.dudy + batch,
+                                k.dvdy + batch);
+            }
             for (int j = 0; j < m; ++j)
               ts.batch_pixel[batch + j] = static_cast<std::uint16_t>(i0 + start + done + j);
             batch += m;

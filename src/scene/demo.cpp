@@ -1,5 +1,7 @@
 #include "softlight/demo.hpp"
 
+#include "scene/demo_internal.hpp"
+
 #include "softlight/error.hpp"
 #include "softlight/sheet.hpp"
 
@@ -276,7 +278,7 @@ struct DemoEntry {
 constexpr DemoEntry kDemos[] = {
     {"default", debugging_sphere},     {"phong-vs-blinn", phong_vs_blinn}, {"shading-modes", shading_modes},
     {"ambient", ambient_vs_full},      {"clipping", clipping_error},       {"light-types", light_types},
-    {"normals", smooth_vs_flat_normals},
+    {"normals", smooth_vs_flat_normals}, {"textures", textures_demo},
 };
 
 }  // namespace

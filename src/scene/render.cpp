@@ -135,6 +135,7 @@ Image render(const Scene& scene, const RenderOptions& options) {
 
   // Meshes without normals get smooth ones, made here on a copy.
   std::vector<std::shared_ptr<const Mesh>> generated;
+  std::vector<std::shared_ptr<std::vector<Vec4>>> tangents;
   for (const Object& object : scene.objects) {
     if (!object.mesh) throw InputError("scene object has no mesh");
     object.mesh->validate();
@@ -146,6 +147,10 @@ Image render(const Scene& scene, const RenderOptions& options) {
       mesh = with_normals.get();
     }
     const Object& o = object;
+    // Maps need texture coordinates, and normal and bump maps tangents.
+    const bool maps = o.maps.any() && mesh->texcoords.size() == mesh->positions.size();
+    const bool bumps = maps && (o.maps.normal.on() || o.maps.bump.on()) && options.shading == ShadingMode::kPhong;
+    if (bumps) tangents.push_back(std::make_shared<std::vector<Vec4>>(generate_tangents(*mesh)));
     DrawState s;
     s.lighting = model;
     s.front = o.material;
@@ -157,11 +162,31 @@ Image render(const Scene& scene, const RenderOptions& options) {
     s.cull = options.cull;
     s.normalize_normals = options.normalize_normals;
     s.color_material = mesh->colors.empty() ? ColorMaterial::kNone : ColorMaterial::kAmbientAndDiffuse;
+    if (maps) {
+      auto bind = [](const TextureMap& m) {
+        TextureBinding b;
+        b.texture = m.on() ? m.texture.get() : nullptr;
+        b.sampler = m.sampler;
+        return b;
+      };
+      s.textures.color = bind(o.maps.diffuse);
+      s.textures.color_env = TexEnvMode::kModulate;
+      s.textures.specular = bind(o.maps.specular);
+      s.textures.emission = bind(o.maps.emission);
+      s.textures.alpha = bind(o.maps.alpha);
+      if (bumps) {
+        s.textures.normal = bind(o.maps.normal);
+        s.textures.bump = bind(o.maps.bump);
+        s.textures.bump_scale = o.maps.bump_scale;
+      }
+      s.separate_specular = true;
+    }
     Draw d;
     d.geometry.positions3 = mesh->positions;
     d.geometry.normals = mesh->normals;
     d.geometry.colors = mesh->colors;
     d.geometry.texcoords = mesh->texcoords;
+    if (bumps) d.geometry.tangents = *tangents.back();
     d.geometry.indices = mesh->indices;
     d.eye_from_model = eye_from_world * o.world_from_model;
     d.eye_from_model_normal = normal_matrix(d.eye_from_model);

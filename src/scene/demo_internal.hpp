@@ -1,0 +1,12 @@
+// Demo scenes defined outside demo.cpp, listed in its table.
+#pragma once
+
+#include "softlight/demo.hpp"
+
+namespace softlight {
+
+// Procedural diffuse, normal and bump maps on a sphere and a floor, one map more in
+// each panel (demo_textures.cpp).
+DemoScene textures_demo();
+
+}  // namespace softlight
