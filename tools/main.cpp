@@ -196,7 +196,7 @@ struct Loaded {
 Loaded load_input(const std::string& input, const RenderOverrides& overrides) {
   Loaded l;
   if (is_scene_file(input)) {
-    SceneFile f = load_scene_file(input);
+    SceneFile f = load_scene_file(input, overrides.gamma);
     l.scene = std::move(f.scene);
     l.options = f.options;
   } else {
@@ -204,7 +204,8 @@ Loaded load_input(const std::string& input, const RenderOverrides& overrides) {
     l.options.width = 960;
     l.options.height = 540;
     overrides.apply_to(l.options);
-    l.scene = scene_for_model(model, static_cast<float>(l.options.width) / static_cast<float>(l.options.height));
+    l.scene = scene_for_model(model, static_cast<float>(l.options.width) / static_cast<float>(l.options.height),
+                              l.options.gamma == Gamma::kSrgb ? ColorSpace::kSrgb : ColorSpace::kLinear);
   }
   overrides.apply_to(l.options);
   return l;
@@ -265,7 +266,7 @@ int run_compare(const std::string& input, const CommonFlags& flags, const std::s
   std::vector<std::string> labels;
   for (const std::string& value : variation.values) {
     std::string varied = vary_scene_text(text, input, variation.key, value);
-    SceneFile f = parse_scene(varied, input + " (" + variation.key + "=" + value + ")", base);
+    SceneFile f = parse_scene(varied, input + " (" + variation.key + "=" + value + ")", base, flags.overrides().gamma);
     flags.overrides().apply_to(f.options);
     panels.push_back(render(f.scene, f.options));
     labels.push_back(variation.key + "=" + value);

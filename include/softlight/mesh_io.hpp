@@ -7,6 +7,8 @@
 
 #include "softlight/material.hpp"
 #include "softlight/mesh.hpp"
+#include "softlight/scene.hpp"
+#include "softlight/texture.hpp"
 
 namespace softlight {
 
@@ -15,8 +17,14 @@ struct MeshPart {
   Mesh mesh;
   Material material;          // from the file (MTL, glTF, ...), or the OpenGL default
   std::string material_name;  // empty when the file names none
-  std::string diffuse_map;    // texture file paths (absolute) when the file gives them;
-  std::string specular_map;   // kept for texturing, not yet used by the renderer
+  // Texture files (absolute paths) when the file names them (MTL map_Kd, map_Ks, map_Ke,
+  // map_d, norm or map_Kn, bump or map_Bump; glTF's base colour texture); loaded with
+  // load_part_maps.
+  std::string diffuse_map;
+  std::string specular_map;
+  std::string emission_map;
+  std::string alpha_map;
+  std::string normal_map;
   std::string bump_map;
   float bump_multiplier = 1.0f;  // MTL "-bm": scale of the bump map's heights
 };
@@ -41,6 +49,11 @@ struct MeshLimits {
 // file (and the line, where the format has lines) for unreadable, malformed, truncated,
 // empty (no triangles) or oversized input, and for unsupported extensions.
 Model load_model(const std::string& path, const MeshLimits& limits = {});
+
+// Loads the texture files a part names into maps (docs/textures.md): colour maps
+// (diffuse, specular, emission) in `color_space` (kSrgb for an sRGB output), data maps
+// (alpha, normal, bump) as stored. Throws load_texture's InputError naming the file.
+MaterialMaps load_part_maps(const MeshPart& part, ColorSpace color_space);
 
 // The extensions load_model accepts, lower case, with the dot.
 std::vector<std::string> model_extensions();

@@ -11,7 +11,9 @@ namespace softlight {
 // widened for narrow images, and lights it with a three-light rig fixed to the camera:
 // a key light from the upper left (0.8), a fill from the right (0.3, no highlight) and a
 // rim light from behind (0.45), all directional, with scene ambient 0.1. Each part keeps
-// its material. `aspect` is width / height. Throws InputError for an empty model.
-Scene scene_for_model(const Model& model, float aspect);
+// its material and texture maps (colour maps loaded in `color_maps`: kSrgb for an sRGB
+// output). `aspect` is width / height. Throws InputError for an empty model and for a
+// texture file that cannot be loaded.
+Scene scene_for_model(const Model& model, float aspect, ColorSpace color_maps = ColorSpace::kLinear);
 
 }  // namespace softlight

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "softlight/render.hpp"
@@ -24,9 +25,13 @@ struct SceneFile {
 // against the file's folder. Throws InputError with the file, line and column of the
 // offending value for malformed JSON, unknown keys (with a did-you-mean suggestion),
 // wrong types, out-of-range values and meshes that fail to load.
-SceneFile load_scene_file(const std::string& path);
+// `gamma`, when given, is the output encoding the caller will use instead of the
+// file's (a command-line override): colour maps are decoded from sRGB for an sRGB
+// output and used as stored for a linear one.
+SceneFile load_scene_file(const std::string& path, std::optional<Gamma> gamma = {});
 
 // The same from text: `name` is used in messages, `base_dir` resolves relative paths.
-SceneFile parse_scene(const std::string& text, const std::string& name, const std::string& base_dir);
+SceneFile parse_scene(const std::string& text, const std::string& name, const std::string& base_dir,
+                      std::optional<Gamma> gamma = {});
 
 }  // namespace softlight

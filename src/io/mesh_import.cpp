@@ -5,6 +5,7 @@
 #include <cctype>
 #include <filesystem>
 #include <limits>
+#include <memory>
 
 #include "io/mesh_readers.hpp"
 #include "softlight/mesh_io.hpp"
@@ -101,6 +102,25 @@ Model load_model(const std::string& path, const MeshLimits& limits) {
   }
   finish(path, model, limits);
   return model;
+}
+
+}  // namespace softlight
+
+namespace softlight {
+
+MaterialMaps load_part_maps(const MeshPart& part, ColorSpace color_space) {
+  MaterialMaps maps;
+  auto load = [](const std::string& path, ColorSpace space, TextureMap& map) {
+    if (!path.empty()) map.texture = std::make_shared<const Texture>(load_texture(path, space));
+  };
+  load(part.diffuse_map, color_space, maps.diffuse);
+  load(part.specular_map, color_space, maps.specular);
+  load(part.emission_map, color_space, maps.emission);
+  load(part.alpha_map, ColorSpace::kLinear, maps.alpha);
+  load(part.normal_map, ColorSpace::kLinear, maps.normal);
+  load(part.bump_map, ColorSpace::kLinear, maps.bump);
+  maps.bump_scale = part.bump_multiplier;
+  return maps;
 }
 
 }  // namespace softlight

@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 struct MtlEntry {
   Material material;
-  std::string diffuse_map, specular_map, bump_map;
+  std::string diffuse_map, specular_map, bump_map, emission_map, alpha_map, normal_map;
   float bump_multiplier = 1.0f;
 };
 
@@ -147,8 +147,9 @@ void read_mtl(const std::string& mtl_path, std::string_view data, MaterialLibrar
     }
     const bool known = kw == "Ka" || kw == "Kd" || kw == "Ks" || kw == "Ke" || kw == "Ns" ||
                        kw == "d" || kw == "Tr" || kw == "illum" || kw == "map_Kd" ||
-                       kw == "map_Ks" || kw == "map_Bump" || kw == "map_bump" || kw == "bump";
-    if (!known) continue;  // Ni, Tf, map_Ka, map_d, refl, PBR extensions, ...
+                       kw == "map_Ks" || kw == "map_Bump" || kw == "map_bump" || kw == "bump" ||
+                       kw == "map_Ke" || kw == "map_d" || kw == "norm" || kw == "map_Kn";
+    if (!known) continue;  // Ni, Tf, map_Ka, refl, PBR extensions, ...
     if (!open) sc.fail_at(tok[0], std::string(kw) + " before any newmtl");
     Material& m = raw.entry.material;
     if (kw == "Ka") {
@@ -179,6 +180,12 @@ void read_mtl(const std::string& mtl_path, std::string_view data, MaterialLibrar
       raw.entry.diffuse_map = mtl_map(sc, tok, mtl_dir, nullptr);
     } else if (kw == "map_Ks") {
       raw.entry.specular_map = mtl_map(sc, tok, mtl_dir, nullptr);
+    } else if (kw == "map_Ke") {
+      raw.entry.emission_map = mtl_map(sc, tok, mtl_dir, nullptr);
+    } else if (kw == "map_d") {
+      raw.entry.alpha_map = mtl_map(sc, tok, mtl_dir, nullptr);
+    } else if (kw == "norm" || kw == "map_Kn") {
+      raw.entry.normal_map = mtl_map(sc, tok, mtl_dir, nullptr);
     } else {
       raw.entry.bump_map = mtl_map(sc, tok, mtl_dir, &raw.entry.bump_multiplier);
     }
@@ -428,6 +435,9 @@ std::vector<MeshPart> read_obj(const std::string& path, std::string_view data,
       part.diffuse_map = e->diffuse_map;
       part.specular_map = e->specular_map;
       part.bump_map = e->bump_map;
+      part.emission_map = e->emission_map;
+      part.alpha_map = e->alpha_map;
+      part.normal_map = e->normal_map;
       part.bump_multiplier = e->bump_multiplier;
     }
     // Normals only when every corner has a usable one (otherwise all are generated);

@@ -49,7 +49,9 @@ constexpr std::string_view kImageKeys[] = {"width", "height", "background", "gam
 constexpr std::string_view kCameraKeys[] = {"type", "position", "target", "up", "fov_y", "height", "near", "far"};
 constexpr std::string_view kShadingKeys[] = {"mode",     "reflection", "viewer",    "two_sided",
                                              "separate_specular", "cull", "flat_point"};
-constexpr std::string_view kMaterialKeys[] = {"ambient", "diffuse", "specular", "shininess", "emission"};
+constexpr std::string_view kMaterialKeys[] = {
+    "ambient",      "diffuse",   "specular",  "shininess",  "emission",       "diffuse_map",  "specular_map",
+    "emission_map", "alpha_map", "normal_map", "bump_map", "bump_scale", "texture_filter", "texture_wrap"};
 constexpr std::string_view kDirectionalKeys[] = {"type", "direction", "ambient", "diffuse", "specular"};
 constexpr std::string_view kPointKeys[] = {"type", "position", "ambient", "diffuse", "specular", "attenuation"};
 // A spot light takes every light key, so this is also the list of all of them.
@@ -181,12 +183,18 @@ std::string without_function_name(const std::string& message) {
 struct Part {
   std::shared_ptr<const Mesh> mesh;
   Material material;
+  MaterialMaps maps;
+};
+
+struct MaterialEntry {
+  Material material;
+  MaterialMaps maps;
 };
 
 class Reader {
  public:
-  Reader(std::string_view text, const std::string& name, const std::string& base_dir)
-      : name_(name), base_dir_(base_dir), doc_(scene_json::parse(text, name, limits())) {}
+  Reader(std::string_view text, const std::string& name, const std::string& base_dir, std::optional<Gamma> gamma)
+      : name_(name), base_dir_(base_dir), gamma_override_(gamma), doc_(scene_json::parse(text, name, limits())) {}
 
   SceneFile read() {
     const Node& root = doc_.root();
@@ -196,9 +204,11 @@ class Reader {
     SceneFile out;
     out.options.width = 960;
     out.options.height = 540;
-    // Materials first, so objects may name them wherever the table appears.
-    if (const Node* v = doc_.find(root, "materials")) read_materials(*v);
+    // The image first (its gamma decides how colour maps are decoded), then materials,
+    // so objects may name them wherever the table appears.
     if (const Node* v = doc_.find(root, "image")) read_image(*v, out.options);
+    color_maps_ = gamma_override_.value_or(out.options.gamma) == Gamma::kSrgb ? ColorSpace::kSrgb : ColorSpace::kLinear;
+    if (const Node* v = doc_.find(root, "materials")) read_materials(*v);
     if (const Node* v = doc_.find(root, "camera")) out.scene.camera = read_camera(*v);
     if (const Node* v = doc_.find(root, "shading")) read_shading(*v, out.options);
     if (const Node* v = doc_.find(root, "ambient")) out.scene.ambient = color3(*v, "ambient");
@@ -604,19 +614,66 @@ class Reader {
     }
   }
 
-  Material read_material(const Node& v) const {
+  MaterialEntry read_material(const Node& v) {
     check_keys(v, kMaterialKeys, "material");
-    Material m;
+    MaterialEntry e;
+    Material& m = e.material;
     if (const Node* n = doc_.find(v, "ambient")) m.ambient = color3(*n, "ambient");
     if (const Node* n = doc_.find(v, "diffuse")) m.diffuse = color34(*n, "diffuse");
     if (const Node* n = doc_.find(v, "specular")) m.specular = color3(*n, "specular");
     if (const Node* n = doc_.find(v, "emission")) m.emission = color3(*n, "emission");
     if (const Node* n = doc_.find(v, "shininess")) m.shininess = between(*n, "shininess", 0, 128);
-    return m;
+    SamplerState sampler = TextureMap{}.sampler;
+    if (const Node* n = doc_.find(v, "texture_filter")) {
+      constexpr std::string_view k[] = {"nearest", "linear", "trilinear"};
+      constexpr TextureFilter min[] = {TextureFilter::kNearest, TextureFilter::kLinear,
+                                       TextureFilter::kLinearMipmapLinear};
+      const std::size_t c = choice(*n, "texture_filter", k);
+      sampler.min_filter = min[c];
+      sampler.mag_filter = c == 0 ? TextureFilter::kNearest : TextureFilter::kLinear;
+    }
+    if (const Node* n = doc_.find(v, "texture_wrap")) {
+      constexpr std::string_view k[] = {"repeat", "clamp", "mirror"};
+      constexpr TextureWrap w[] = {TextureWrap::kRepeat, TextureWrap::kClampToEdge, TextureWrap::kMirroredRepeat};
+      sampler.wrap_s = sampler.wrap_t = w[choice(*n, "texture_wrap", k)];
+    }
+    auto map = [&](std::string_view key, ColorSpace space, TextureMap& out) {
+      const Node* n = doc_.find(v, key);
+      if (!n) return;
+      out.texture = texture(*n, key, space);
+      out.sampler = sampler;
+    };
+    map("diffuse_map", color_maps_, e.maps.diffuse);
+    map("specular_map", color_maps_, e.maps.specular);
+    map("emission_map", color_maps_, e.maps.emission);
+    map("alpha_map", ColorSpace::kLinear, e.maps.alpha);
+    map("normal_map", ColorSpace::kLinear, e.maps.normal);
+    map("bump_map", ColorSpace::kLinear, e.maps.bump);
+    if (const Node* n = doc_.find(v, "bump_scale")) e.maps.bump_scale = between(*n, "bump_scale", -1000, 1000);
+    return e;
+  }
+
+  // A texture file named by `v`, relative to the scene's folder; loaded once per file
+  // and colour space.
+  std::shared_ptr<const Texture> texture(const Node& v, std::string_view key, ColorSpace space) {
+    const std::string_view path = string(v, key);
+    if (path.empty()) fail(v, quote(key) + " must not be empty");
+    std::filesystem::path resolved(path);
+    if (resolved.is_relative() && !base_dir_.empty()) resolved = std::filesystem::path(base_dir_) / resolved;
+    const std::string cache_key = resolved.string() + (space == ColorSpace::kSrgb ? "\nsrgb" : "\nlinear");
+    if (const auto it = textures_.find(cache_key); it != textures_.end()) return it->second;
+    std::shared_ptr<const Texture> t;
+    try {
+      t = std::make_shared<const Texture>(load_texture(resolved.string(), space));
+    } catch (const Error& e) {
+      fail(v, "cannot load texture " + quote(path) + ": " + e.what());
+    }
+    textures_.emplace(cache_key, t);
+    return t;
   }
 
   // A name from "materials" or an inline material object.
-  Material material_ref(const Node& v, std::string_view what) const {
+  MaterialEntry material_ref(const Node& v, std::string_view what) {
     if (v.kind == Kind::kObject) return read_material(v);
     if (v.kind != Kind::kString) type_error(v, what, "a material name or a material object");
     const std::string name(doc_.string(v));
@@ -661,7 +718,7 @@ class Reader {
       constexpr std::string_view k[] = {"flat", "smooth"};
       normals = k[choice(*n, "normals", k)];
     }
-    std::optional<Material> material, back_material;
+    std::optional<MaterialEntry> material, back_material;
     if (const Node* n = doc_.find(v, "material")) material = material_ref(*n, "material");
     if (const Node* n = doc_.find(v, "back_material")) back_material = material_ref(*n, "back_material");
     Mat4 world_from_model = Mat4::identity();
@@ -679,8 +736,9 @@ class Reader {
     for (const Part& part : parts) {
       Object o;
       o.mesh = part.mesh;
-      o.material = material.value_or(part.material);
-      o.back_material = back_material;
+      o.material = material ? material->material : part.material;
+      o.maps = material ? material->maps : part.maps;
+      if (back_material) o.back_material = back_material->material;
       o.world_from_model = world_from_model;
       scene.objects.push_back(std::move(o));
     }
@@ -714,7 +772,14 @@ class Reader {
     std::vector<Part> parts;
     for (MeshPart& p : model.parts) {
       apply_normals(p.mesh, normals);
-      parts.push_back({std::make_shared<const Mesh>(std::move(p.mesh)), p.material});
+      MaterialMaps maps;
+      try {
+        maps = load_part_maps(p, color_maps_);
+      } catch (const InputError& e) {
+        fail(v, "cannot load a texture of mesh " + quote(path) + ": " + (e.file().empty() ? "" : e.file() + ": ") +
+                    e.what());
+      }
+      parts.push_back({std::make_shared<const Mesh>(std::move(p.mesh)), p.material, std::move(maps)});
     }
     cache_.emplace(key, parts);
     return parts;
@@ -924,8 +989,11 @@ class Reader {
 
   std::string name_;
   std::string base_dir_;
+  std::optional<Gamma> gamma_override_;
+  ColorSpace color_maps_ = ColorSpace::kLinear;
+  std::map<std::string, std::shared_ptr<const Texture>> textures_;
   Document doc_;
-  std::unordered_map<std::string, Material> materials_;
+  std::unordered_map<std::string, MaterialEntry> materials_;
   std::vector<std::string_view> material_names_;  // in file order, for suggestions
   std::map<std::string, std::vector<Part>> cache_;
   std::uint64_t shape_vertices_ = 0, shape_triangles_ = 0;  // of the distinct shapes built so far
@@ -933,13 +1001,14 @@ class Reader {
 
 }  // namespace
 
-SceneFile parse_scene(const std::string& text, const std::string& name, const std::string& base_dir) {
+SceneFile parse_scene(const std::string& text, const std::string& name, const std::string& base_dir,
+                      std::optional<Gamma> gamma) {
   if (text.size() > kMaxSceneFileBytes)
     throw InputError(name, 0, 0, "scene file is larger than 64 MiB (" + std::to_string(text.size()) + " bytes)");
-  return Reader(text, name, base_dir).read();
+  return Reader(text, name, base_dir, gamma).read();
 }
 
-SceneFile load_scene_file(const std::string& path) {
+SceneFile load_scene_file(const std::string& path, std::optional<Gamma> gamma) {
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(path, 0, 0, "cannot read scene file: " + ec.message());
@@ -952,7 +1021,7 @@ SceneFile load_scene_file(const std::string& path) {
   std::string text(static_cast<std::size_t>(size), '\0');
   in.read(text.data(), static_cast<std::streamsize>(size));
   if (in.gcount() != static_cast<std::streamsize>(size)) throw InputError(path, 0, 0, "cannot read scene file");
-  return parse_scene(text, path, std::filesystem::path(path).parent_path().string());
+  return parse_scene(text, path, std::filesystem::path(path).parent_path().string(), gamma);
 }
 
 }  // namespace softlight

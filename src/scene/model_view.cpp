@@ -7,7 +7,7 @@
 
 namespace softlight {
 
-Scene scene_for_model(const Model& model, float aspect) {
+Scene scene_for_model(const Model& model, float aspect, ColorSpace color_maps) {
   if (model.parts.empty()) throw InputError("model has no triangles");
   Scene s;
   const Vec3 centre = (model.bounds_min + model.bounds_max) * 0.5f;
@@ -60,6 +60,7 @@ Scene scene_for_model(const Model& model, float aspect) {
     Object o;
     o.mesh = std::make_shared<const Mesh>(part.mesh);
     o.material = part.material;
+    o.maps = load_part_maps(part, color_maps);
     s.objects.push_back(std::move(o));
   }
   return s;

@@ -545,9 +545,9 @@ TEST(SceneFileKeysErrors, UnknownKeySuggestsTheClosest) {
   // Line 3: four spaces, "red" at 5..9, ':' 10, ' ' 11, '{' 12, the key at 13.
   EXPECT_TRUE(fails_at(R"({
   "materials": {
-    "red": {"diffuse_colour": [1, 0, 0]}
+    "red": {"difuse": [1, 0, 0]}
   }
-})", 3, 13, R"(unknown key "diffuse_colour" in material; did you mean "diffuse"?)"));
+})", 3, 13, R"(unknown key "difuse" in material; did you mean "diffuse"?)"));
   EXPECT_TRUE(fails_at(R"({"objets": []})", 1, 2, R"(unknown key "objets" in scene; did you mean "objects"?)"));
   // '{' 0, "camera" 1..8, ':' 9, ' ' 10, '{' 11, "fov" at 12 (col 13).
   EXPECT_TRUE(fails_at(R"({"camera": {"fov": 60}})", 1, 13, R"(unknown key "fov" in camera; did you mean "fov_y"?)"));
