@@ -5,6 +5,7 @@
 // ambient term is added (attenuated and spot-weighted) as in OpenGL.
 #pragma once
 
+#include <cstdint>
 #include <variant>
 
 #include "softlight/math.hpp"
@@ -56,6 +57,58 @@ struct SpotLight {
   Attenuation attenuation;
 };
 
-using Light = std::variant<DirectionalLight, PointLight, SpotLight>;
+enum class AreaShape {
+  kRectangle,  // centre + s * half_u + t * half_v for s, t in [-1, 1]
+  kDisc,       // the disc of `radius` around the centre, perpendicular to `normal`
+};
+
+// Most samples along one side of an area light; more is an InputError.
+constexpr int kMaxAreaLightSamplesPerSide = 64;
+
+// A flat, one-sided Lambertian emitter: a rectangle or a disc. It is rendered as
+// samples_u x samples_v spot lights spread over its surface by stratified jitter (one
+// jittered position in each cell of a samples_u x samples_v grid), each a cosine spot
+// (cutoff 90 degrees, exponent 1) along the emitting normal carrying 1 / (samples_u
+// samples_v) of `color`. So `color` means what a point light's colours mean: the
+// light's intensity, here along the normal, and its sum over samples is that of one
+// point light of `color` facing the same way. (The emitted power is pi times it; a
+// point light of the same colours radiates 4 pi times them.) Positions depend only on
+// the shape and `seed`, never on threads or the rest of the scene.
+struct AreaLight {
+  AreaShape shape = AreaShape::kRectangle;
+  Vec3 center{0, 0, 0};
+  // Rectangle: half of each edge, from the centre to the middle of an edge; they need
+  // not be perpendicular (a parallelogram) but must not be parallel. The light leaves
+  // the side normalize(cross(half_u, half_v)): the defaults make a 1 x 1 square in a
+  // y = const plane that shines down (-y).
+  Vec3 half_u{0.5f, 0, 0};
+  Vec3 half_v{0, 0, 0.5f};
+  // Disc: the emitting side's normal (any non-zero length) and the radius (> 0).
+  Vec3 normal{0, -1, 0};
+  float radius = 0.5f;
+  LightColors color;
+  Attenuation attenuation;
+  int samples_u = 8;  // 1..kMaxAreaLightSamplesPerSide
+  int samples_v = 8;  // 1..kMaxAreaLightSamplesPerSide
+  std::uint32_t seed = 1;
+
+  static AreaLight rectangle(Vec3 center, Vec3 half_u, Vec3 half_v) {
+    AreaLight l;
+    l.center = center;
+    l.half_u = half_u;
+    l.half_v = half_v;
+    return l;
+  }
+  static AreaLight disc(Vec3 center, Vec3 normal, float radius) {
+    AreaLight l;
+    l.shape = AreaShape::kDisc;
+    l.center = center;
+    l.normal = normal;
+    l.radius = radius;
+    return l;
+  }
+};
+
+using Light = std::variant<DirectionalLight, PointLight, SpotLight, AreaLight>;
 
 }  // namespace softlight

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "softlight/camera.hpp"
+#include "softlight/global_illumination.hpp"
 #include "softlight/image.hpp"
 #include "softlight/light.hpp"
 #include "softlight/material.hpp"
@@ -27,6 +28,7 @@ struct Scene {
   std::vector<Light> lights;
   Vec3 ambient{0.2f, 0.2f, 0.2f};  // a_scene (GL_LIGHT_MODEL_AMBIENT), linear RGB
   std::vector<Object> objects;
+  GlobalIllumination global_illumination;  // off by default
 
   Object& add(Mesh mesh, const Material& material, const Mat4& world_from_model = Mat4::identity());
 };

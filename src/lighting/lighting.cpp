@@ -2,6 +2,7 @@
 
 #include "lighting/fast_pow.hpp"
 #include "lighting/kernels.hpp"
+#include "softlight/error.hpp"
 
 namespace softlight {
 
@@ -86,6 +87,12 @@ struct EyeLightBuilder {
     set_colors(e, l.color);
     set_attenuation(e, l.attenuation);
     return e;
+  }
+  // An area light is many lights: render() replaces it by its samples first
+  // (expand_area_lights); one EyeLight cannot stand for it.
+  EyeLight operator()(const AreaLight&) const {
+    throw InputError(
+        "an area light must be expanded into its samples (expand_area_lights) before to_eye_light");
   }
   static void set_colors(EyeLight& e, const LightColors& c) {
     e.ambient = c.ambient;

@@ -1,1 +1,1 @@
-target_sources(softlight PRIVATE camera.cpp demo.cpp model_view.cpp render.cpp)
+target_sources(softlight PRIVATE camera.cpp demo.cpp model_view.cpp render.cpp global_illumination.cpp)

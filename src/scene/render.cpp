@@ -8,6 +8,7 @@
 #include "lighting/lighting.hpp"
 #include "raster/frame.hpp"
 #include "raster/pipeline.hpp"
+#include "scene/global_illumination.hpp"
 #include "softlight/error.hpp"
 #include "softlight/scene.hpp"
 
@@ -125,7 +126,8 @@ Image render(const Scene& scene, const RenderOptions& options) {
   model.reflection = options.reflection;
   model.viewer = options.viewer;
   model.clip_negative = options.clip_negative;
-  for (const Light& l : scene.lights) model.lights.push_back(to_eye_light(l, eye_from_world));
+  // Area lights become their samples and global illumination adds its VPLs here.
+  for (const Light& l : lights_to_render(scene)) model.lights.push_back(to_eye_light(l, eye_from_world));
 
   // Meshes without normals get smooth ones, made here on a copy.
   std::vector<std::shared_ptr<const Mesh>> generated;
