@@ -74,6 +74,11 @@ struct RenderOptions {
   // Clip the diffuse term at zero, max(N.L, 0), as the equation requires. false shows
   // the "negative light" error: a light behind the surface subtracts (for teaching).
   bool clip_negative = true;
+  // Scale each material's specular colour by the normalisation of its lobe, (a + 8) /
+  // (8 pi) for Blinn-Phong and (a + 2) / (2 pi) for Phong (a = shininess), so a
+  // highlight keeps its energy as the shininess changes: sharper and brighter, or wider
+  // and dimmer. Off: the OpenGL equation as it is.
+  bool energy_conserving = false;
   // Called from worker threads with the fraction of the image done (0..1], at most once
   // per tile; the callee synchronizes. May be empty.
   std::function<void(double)> progress;
@@ -90,6 +95,7 @@ struct RenderOverrides {
   std::optional<Vec4> background;
   std::optional<Gamma> gamma;
   std::optional<bool> two_sided;
+  std::optional<bool> energy_conserving;
 
   void apply_to(RenderOptions& options) const;
 };

@@ -1,2 +1,2 @@
-target_sources(softlight PRIVATE lighting.cpp area_light.cpp)
+target_sources(softlight PRIVATE lighting.cpp area_light.cpp energy.cpp)
 softlight_isa_variants(softlight_shade shade_isa.cpp)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/memory.hpp"
+#include "lighting/energy.hpp"
 #include "lighting/lighting.hpp"
 #include "raster/frame.hpp"
 #include "raster/pipeline.hpp"
@@ -146,6 +147,10 @@ Image render(const Scene& scene, const RenderOptions& options) {
     s.lighting = model;
     s.front = o.material;
     s.back = o.back_material.value_or(o.material);
+    if (options.energy_conserving) {
+      s.front = energy_conserving(s.front, options.reflection);
+      s.back = energy_conserving(s.back, options.reflection);
+    }
     s.shading = options.shading;
     s.flat_point = options.flat_point;
     s.two_sided = options.two_sided;
@@ -197,6 +202,7 @@ void RenderOverrides::apply_to(RenderOptions& o) const {
   if (background) o.background = *background;
   if (gamma) o.gamma = *gamma;
   if (two_sided) o.two_sided = *two_sided;
+  if (energy_conserving) o.energy_conserving = *energy_conserving;
 }
 
 }  // namespace softlight

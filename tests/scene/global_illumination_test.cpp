@@ -205,5 +205,32 @@ TEST(GlobalIllumination, RefusesSettingsOutOfRange) {
   EXPECT_THROW(render(s, o), InputError);
 }
 
+TEST(EnergyConservingRender, HighlightScaledByTheNormalization) {
+  // A plane facing the camera, a light from behind the camera, an infinite viewer: at
+  // every point L = V = H = N = +z, so X = 1 and the pixel is s_m s_i = 0.1 times the
+  // factor: Blinn-Phong (32 + 8) / (8 pi) = 1.5915494 -> 0.15915494; Phong (32 + 2) /
+  // (2 pi) = 5.4112682 -> 0.54112682; without the option 0.1.
+  Scene s;
+  s.ambient = {0, 0, 0};
+  s.camera.position = {0, 0, 5};
+  Material m = matte(0);
+  m.specular = {0.1f, 0.1f, 0.1f};
+  m.shininess = 32;
+  s.add(make_plane(4, 4, 1, 1), m, rotate(90, {1, 0, 0}));
+  DirectionalLight l;
+  l.direction = {0, 0, -1};
+  s.lights.push_back(l);
+  RenderOptions o;
+  o.width = o.height = 16;
+  o.viewer = Viewer::kInfinite;
+  o.format = PixelFormat::kRgba32f;
+  o.threads = 1;
+  EXPECT_NEAR(render(s, o).pixel(8, 8).x, 0.1f, 1e-6f);
+  o.energy_conserving = true;
+  EXPECT_NEAR(render(s, o).pixel(8, 8).x, 0.15915494f, 1e-6f);
+  o.reflection = Reflection::kPhong;
+  EXPECT_NEAR(render(s, o).pixel(8, 8).x, 0.54112682f, 1e-6f);
+}
+
 }  // namespace
 }  // namespace softlight
