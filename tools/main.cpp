@@ -42,6 +42,7 @@ struct CommonFlags {
   int width = 0, height = 0, threads = -1;
   std::string shading, reflection, viewer, background, gamma;
   bool quiet = false;
+  bool energy_conserving = false;
 
   void add_to(CLI::App* app, bool output_required) {
     auto* o = app->add_option("-o,--output", output, "output PNG file, or - for standard output");
@@ -58,6 +59,8 @@ struct CommonFlags {
     app->add_option("--background", background, "background colour R,G,B or R,G,B,A in 0..1");
     app->add_option("--gamma", gamma, "output encoding: linear or srgb")->check(CLI::IsMember({"linear", "srgb"}));
     app->add_flag("--quiet", quiet, "no progress line");
+    app->add_flag("--energy-conserving", energy_conserving,
+                  "normalise specular highlights so they keep their energy as shininess changes");
   }
 
   RenderOverrides overrides() const {
@@ -72,6 +75,7 @@ struct CommonFlags {
     if (!viewer.empty()) r.viewer = viewer == "local" ? Viewer::kLocal : Viewer::kInfinite;
     if (!gamma.empty()) r.gamma = gamma == "srgb" ? Gamma::kSrgb : Gamma::kLinear;
     if (!background.empty()) r.background = parse_colour(background);
+    if (energy_conserving) r.energy_conserving = true;
     return r;
   }
 
@@ -274,6 +278,15 @@ int run_compare(const std::string& input, const CommonFlags& flags, const std::s
   return 0;
 }
 
+// Prints each finding as FILE:LINE:COL: warning: MESSAGE; 1 when there are any.
+int run_lint(const std::string& input) {
+  if (!is_scene_file(input)) throw UsageError("lint takes a scene file (.json)");
+  const SceneFile f = load_scene_file(input);
+  for (const SceneWarning& w : f.warnings)
+    std::cout << input << ':' << w.line << ':' << w.column << ": warning: " << w.message << '\n';
+  return f.warnings.empty() ? 0 : 1;
+}
+
 // The prefix of an error without a file of its own (a limit, memory, an I/O failure):
 // the input being rendered, so the message still names the file it concerns.
 std::string where(const std::string& input) { return (input.empty() ? std::string("softlight") : input) + ": "; }
@@ -285,7 +298,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "softlight 0.1.0");
   app.require_subcommand(1);
   app.footer(
-      "Exit status: 0 success, 1 bad input or failed render, 2 bad usage.\n"
+      "Exit status: 0 success, 1 bad input or failed render (lint: or warnings), 2 bad usage.\n"
       "The scene file format is described in docs/scene-format.md.");
 
   CommonFlags render_flags, demo_flags, compare_flags;
@@ -313,6 +326,10 @@ int main(int argc, char** argv) {
       ->required();
   compare_flags.add_to(compare_cmd, true);
 
+  CLI::App* lint_cmd = app.add_subcommand(
+      "lint", "check a scene file and warn about settings that break energy conservation (exit 1 if any)");
+  lint_cmd->add_option("input", input, "scene file (.json)")->required();
+
   start_signal_thread();
   try {
     app.parse(argc, argv);
@@ -324,6 +341,7 @@ int main(int argc, char** argv) {
     if (render_cmd->parsed()) return run_render(input, render_flags, aovs);
     if (demo_cmd->parsed()) return run_demo(demo_name, demo_flags, list);
     if (compare_cmd->parsed()) return run_compare(input, compare_flags, vary);
+    if (lint_cmd->parsed()) return run_lint(input);
   } catch (const UsageError& e) {
     std::cerr << "softlight: error: " << e.what() << '\n';
     return 2;

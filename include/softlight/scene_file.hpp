@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "softlight/render.hpp"
 #include "softlight/scene.hpp"
@@ -15,9 +16,19 @@ constexpr int kMaxSceneNesting = 64;              // arrays and objects inside e
 constexpr std::size_t kMaxSceneObjects = 100000;  // entries of "objects"
 constexpr std::size_t kMaxSceneLights = 4096;     // entries of "lights"
 
+// A setting that is valid but breaks energy conservation (docs/scene-format.md, "Lint
+// warnings"), at the line and column of its key. Rendering ignores these; the
+// `softlight lint` command prints them.
+struct SceneWarning {
+  int line = 0, column = 0;  // 1-based; the column counts bytes
+  std::string message;
+};
+
 struct SceneFile {
   Scene scene;
   RenderOptions options;  // from "image" and "shading"; defaults where the file is silent
+  // Lint findings, in the order of the file.
+  std::vector<SceneWarning> warnings;
 };
 
 // Reads and validates a scene file. Relative paths inside it (meshes, textures) resolve

@@ -43,18 +43,26 @@ constexpr std::size_t kMaxSceneDraws = 1'000'000;
 // own vertex budget.
 constexpr int kMaxShapeCount = 1 << 26;
 
-constexpr std::string_view kTopKeys[] = {"image", "camera", "shading", "ambient", "lights", "materials",
-                                         "objects"};
+constexpr std::string_view kTopKeys[] = {"image",  "camera",    "shading", "ambient",
+                                         "lights", "materials", "objects", "global_illumination"};
 constexpr std::string_view kImageKeys[] = {"width", "height", "background", "gamma"};
 constexpr std::string_view kCameraKeys[] = {"type", "position", "target", "up", "fov_y", "height", "near", "far"};
-constexpr std::string_view kShadingKeys[] = {"mode",     "reflection", "viewer",    "two_sided",
-                                             "separate_specular", "cull", "flat_point"};
+constexpr std::string_view kShadingKeys[] = {"mode",       "reflection",        "viewer",
+                                             "two_sided",  "separate_specular", "cull",
+                                             "flat_point", "energy_conserving"};
 constexpr std::string_view kMaterialKeys[] = {"ambient", "diffuse", "specular", "shininess", "emission"};
 constexpr std::string_view kDirectionalKeys[] = {"type", "direction", "ambient", "diffuse", "specular"};
 constexpr std::string_view kPointKeys[] = {"type", "position", "ambient", "diffuse", "specular", "attenuation"};
-// A spot light takes every light key, so this is also the list of all of them.
 constexpr std::string_view kSpotKeys[] = {"type",    "position", "direction", "cutoff",     "exponent",
                                           "ambient", "diffuse",  "specular",  "attenuation"};
+constexpr std::string_view kAreaKeys[] = {"type",        "shape",   "position", "half_u",  "half_v",
+                                          "normal",      "radius",  "ambient",  "diffuse", "specular",
+                                          "attenuation", "samples", "seed"};
+// Every key any light takes, for "does not apply" messages.
+constexpr std::string_view kAllLightKeys[] = {
+    "type",        "position", "direction", "cutoff", "exponent", "ambient", "diffuse", "specular",
+    "attenuation", "shape",    "half_u",    "half_v", "normal",   "radius",  "samples", "seed"};
+constexpr std::string_view kGlobalIlluminationKeys[] = {"enabled", "vpl_count", "clamp", "bounce", "seed"};
 constexpr std::string_view kAttenuationKeys[] = {"linear", "inverse_square"};
 constexpr std::string_view kObjectKeys[] = {"mesh", "sphere",   "plane",         "cube",      "cylinder", "cone",
                                             "torus", "material", "back_material", "transform", "normals"};
@@ -204,6 +212,21 @@ class Reader {
     if (const Node* v = doc_.find(root, "ambient")) out.scene.ambient = color3(*v, "ambient");
     if (const Node* v = doc_.find(root, "lights")) read_lights(*v, out.scene);
     if (const Node* v = doc_.find(root, "objects")) read_objects(*v, out.scene);
+    if (const Node* v = doc_.find(root, "global_illumination")) {
+      out.scene.global_illumination = read_global_illumination(*v);
+      const Vec3 a = out.scene.ambient;
+      const Node* bounce = doc_.find(*v, "bounce");
+      if (out.scene.global_illumination.enabled && out.scene.global_illumination.bounce &&
+          (a.x > 0 || a.y > 0 || a.z > 0))
+        warn(*bounce, "\"bounce\" computes the indirect light that the scene \"ambient\" (" +
+                          short_number(a.x) + ", " + short_number(a.y) + ", " + short_number(a.z) +
+                          (doc_.find(root, "ambient") ? "" : ", the default") +
+                          ") already stands for: with both, indirect light is counted twice");
+    }
+    std::stable_sort(warnings_.begin(), warnings_.end(), [](const SceneWarning& a, const SceneWarning& b) {
+      return a.line != b.line ? a.line < b.line : a.column < b.column;
+    });
+    out.warnings = std::move(warnings_);
     return out;
   }
 
@@ -213,6 +236,45 @@ class Reader {
     l.max_bytes = kMaxSceneFileBytes;
     l.max_depth = static_cast<std::size_t>(kMaxSceneNesting);
     return l;
+  }
+
+  // ---- warnings (softlight lint) ----
+
+  void warn(const Node& member, const std::string& message) const {
+    const scene_json::TextPosition p = doc_.position(member.key_offset);
+    warnings_.push_back({p.line, p.column, message});
+  }
+
+  // Four significant digits: enough to see why a sum exceeds 1.
+  static std::string short_number(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.4g", v);
+    return buffer;
+  }
+
+  // Findings about a material `v` (a member: a named entry of "materials", or an
+  // object's "material" or "back_material" written in place), reported at its key.
+  void lint_material(const Node& v, const Material& m, bool named) const {
+    const std::string what = named ? "material " + quote(doc_.key(v)) : "inline " + std::string(doc_.key(v));
+    constexpr const char* kChannels[] = {"red", "green", "blue"};
+    std::string over;
+    int count = 0;
+    const Vec3 d{m.diffuse.x, m.diffuse.y, m.diffuse.z};
+    for (int c = 0; c < 3; ++c) {
+      const double sum = double(m.ambient[c]) + d[c] + m.specular[c];
+      if (!(sum > 1.0 + 1e-6)) continue;  // 0.3 + 0.5 + 0.2 in float is 1 + 1e-8
+      over += std::string(count++ > 0 ? ", " : "") + kChannels[c] + " " + short_number(sum);
+    }
+    if (count > 0)
+      warn(v,
+           what + " reflects more light than it receives: ambient + diffuse + specular exceeds 1 in " + over);
+    if (m.shininess == 0 && (m.specular.x > 0 || m.specular.y > 0 || m.specular.z > 0)) {
+      const Node* shininess = doc_.find(v, "shininess");
+      warn(shininess ? *shininess : v,
+           what +
+               " has a specular colour with shininess 0: max(X, 0)^0 = 1 adds the "
+               "whole specular colour wherever the light reaches");
+    }
   }
 
   // ---- errors ----
@@ -484,6 +546,28 @@ class Reader {
       constexpr std::string_view k[] = {"centroid", "provoking"};
       o.flat_point = choice(*n, "flat_point", k) == 0 ? FlatPoint::kCentroid : FlatPoint::kProvokingVertex;
     }
+    if (const Node* n = doc_.find(v, "energy_conserving"))
+      o.energy_conserving = boolean(*n, "energy_conserving");
+  }
+
+  GlobalIllumination read_global_illumination(const Node& v) const {
+    object(v, "global_illumination");
+    check_keys(v, kGlobalIlluminationKeys, "global_illumination");
+    GlobalIllumination gi;
+    gi.enabled = true;
+    if (const Node* n = doc_.find(v, "enabled")) gi.enabled = boolean(*n, "enabled");
+    if (const Node* n = doc_.find(v, "vpl_count")) gi.vpl_count = integer(*n, "vpl_count", 1, kMaxVplCount);
+    if (const Node* n = doc_.find(v, "clamp")) {
+      gi.clamp = positive(*n, "clamp");
+      if (!std::isfinite(gi.clamp * gi.clamp)) fail(*n, "\"clamp\" is too large (got " + describe(*n) + ")");
+    }
+    if (const Node* n = doc_.find(v, "bounce")) gi.bounce = boolean(*n, "bounce");
+    if (const Node* n = doc_.find(v, "seed")) gi.seed = seed(*n);
+    return gi;
+  }
+
+  std::uint32_t seed(const Node& v) const {
+    return static_cast<std::uint32_t>(integer(v, "seed", 0, std::numeric_limits<int>::max()));
   }
 
   // ---- lights ----
@@ -497,16 +581,19 @@ class Reader {
 
   Light read_light(const Node& v) const {
     if (v.kind != Kind::kObject) fail(v, "each of \"lights\" must be an object (got " + describe(v) + ")");
-    constexpr std::string_view kTypes[] = {"directional", "point", "spot"};
+    constexpr std::string_view kTypes[] = {"directional", "point", "spot", "area"};
     const Node* type = doc_.find(v, "type");
     if (!type) fail(v, "light has no \"type\" (" + list_quoted(kTypes) + ")");
     const std::size_t t = choice(*type, "type", kTypes);
-    const Keys allowed = t == 0 ? Keys(kDirectionalKeys) : (t == 1 ? Keys(kPointKeys) : Keys(kSpotKeys));
+    const Keys allowed = t == 0   ? Keys(kDirectionalKeys)
+                         : t == 1 ? Keys(kPointKeys)
+                         : t == 2 ? Keys(kSpotKeys)
+                                  : Keys(kAreaKeys);
     for (std::uint32_t i = 0; i < v.count; ++i) {
       const Node& member = doc_.child(v, i);
       const std::string_view key = doc_.key(member);
       if (contains(allowed, key)) continue;
-      if (contains(kSpotKeys, key))
+      if (contains(kAllLightKeys, key))
         fail_key(member, quote(key) + " does not apply to a " + std::string(kTypes[t]) + " light");
       fail_key(member, unknown_key_message(key, allowed, "light"));
     }
@@ -529,6 +616,7 @@ class Reader {
     }
     Attenuation attenuation;
     if (const Node* n = doc_.find(v, "attenuation")) attenuation = read_attenuation(*n);
+    if (t == 3) return read_area_light(v, colors, attenuation);
     if (t == 1) {
       PointLight l;
       l.position = vec3(required("position"), "position");
@@ -545,6 +633,48 @@ class Reader {
         fail(*n, "\"cutoff\" must be between 0 and 90, or 180 (got " + describe(*n) + ")");
     }
     if (const Node* n = doc_.find(v, "exponent")) l.exponent = between(*n, "exponent", 0, 128);
+    l.color = colors;
+    l.attenuation = attenuation;
+    return l;
+  }
+
+  AreaLight read_area_light(const Node& v, const LightColors& colors, const Attenuation& attenuation) const {
+    AreaLight l;
+    constexpr std::string_view kShapes[] = {"rectangle", "disc"};
+    if (const Node* n = doc_.find(v, "shape"))
+      l.shape = choice(*n, "shape", kShapes) == 0 ? AreaShape::kRectangle : AreaShape::kDisc;
+    const bool disc = l.shape == AreaShape::kDisc;
+    // The keys of the other shape would be silently unused.
+    constexpr std::string_view kRectangleOnly[] = {"half_u", "half_v"}, kDiscOnly[] = {"normal", "radius"};
+    for (std::string_view key : disc ? Keys(kRectangleOnly) : Keys(kDiscOnly))
+      if (const Node* n = doc_.find(v, key))
+        fail_key(*n, quote(key) + " does not apply to a " + std::string(disc ? "disc" : "rectangle") +
+                         " area light");
+    auto required = [&](std::string_view key) -> const Node& {
+      const Node* n = doc_.find(v, key);
+      if (!n) fail(v, "a " + std::string(disc ? "disc" : "rectangle") + " area light needs " + quote(key));
+      return *n;
+    };
+    l.center = vec3(required("position"), "position");
+    if (disc) {
+      l.normal = direction(required("normal"), "normal");
+      l.radius = positive(required("radius"), "radius");
+    } else {
+      const Node& u = required("half_u");
+      const Node& w = required("half_v");
+      l.half_u = vec3(u, "half_u");
+      l.half_v = vec3(w, "half_v");
+      const Vec3 n = cross(l.half_u, l.half_v);
+      const float scale = length(l.half_u) * length(l.half_v);
+      if (!(scale > 0) || !(length(n) > 1e-6f * scale) || !std::isfinite(length(n)))
+        fail(w, "\"half_u\" and \"half_v\" must be non-zero and not parallel");
+    }
+    const auto samples = pair_param(
+        v, "samples", 8, "an integer or an array [u, v] of 2 integers",
+        [&](const Node& e, std::string_view k) { return integer(e, k, 1, kMaxAreaLightSamplesPerSide); });
+    l.samples_u = samples.first;
+    l.samples_v = samples.second;
+    if (const Node* n = doc_.find(v, "seed")) l.seed = seed(*n);
     l.color = colors;
     l.attenuation = attenuation;
     return l;
@@ -599,12 +729,12 @@ class Reader {
       const std::string_view name = doc_.key(member);
       if (name.empty()) fail_key(member, "a material name must not be empty");
       if (member.kind != Kind::kObject) type_error(member, name, "a material object");
-      materials_.emplace(std::string(name), read_material(member));
+      materials_.emplace(std::string(name), read_material(member, true));
       material_names_.push_back(name);
     }
   }
 
-  Material read_material(const Node& v) const {
+  Material read_material(const Node& v, bool named) const {
     check_keys(v, kMaterialKeys, "material");
     Material m;
     if (const Node* n = doc_.find(v, "ambient")) m.ambient = color3(*n, "ambient");
@@ -612,12 +742,13 @@ class Reader {
     if (const Node* n = doc_.find(v, "specular")) m.specular = color3(*n, "specular");
     if (const Node* n = doc_.find(v, "emission")) m.emission = color3(*n, "emission");
     if (const Node* n = doc_.find(v, "shininess")) m.shininess = between(*n, "shininess", 0, 128);
+    lint_material(v, m, named);
     return m;
   }
 
   // A name from "materials" or an inline material object.
   Material material_ref(const Node& v, std::string_view what) const {
-    if (v.kind == Kind::kObject) return read_material(v);
+    if (v.kind == Kind::kObject) return read_material(v, false);
     if (v.kind != Kind::kString) type_error(v, what, "a material name or a material object");
     const std::string name(doc_.string(v));
     const auto it = materials_.find(name);
@@ -929,6 +1060,7 @@ class Reader {
   std::vector<std::string_view> material_names_;  // in file order, for suggestions
   std::map<std::string, std::vector<Part>> cache_;
   std::uint64_t shape_vertices_ = 0, shape_triangles_ = 0;  // of the distinct shapes built so far
+  mutable std::vector<SceneWarning> warnings_;
 };
 
 }  // namespace

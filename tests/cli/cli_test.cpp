@@ -250,6 +250,63 @@ TEST(Cli, RenderHelpListsTheFlags) {
     EXPECT_NE(h.output.find(flag), std::string::npos) << flag;
 }
 
+TEST(Cli, LintCleanSceneExitsZero) {
+  Result r = run("lint " + data("lint_clean.json"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output, "");
+}
+
+TEST(Cli, LintPrintsOneWarningPerFindingAndExitsOne) {
+  const std::string file = data("lint_warnings.json");
+  Result r = run("lint " + file);
+  EXPECT_EQ(r.status, 1);
+  // In the order of the file: the material sum, the specular with shininess 0, the bounce.
+  EXPECT_EQ(
+      r.output,
+      file +
+          ":3:5: warning: material \"bright\" reflects more light than it receives: ambient + diffuse + "
+          "specular exceeds 1 in red 1.3\n" +
+          file +
+          ":4:5: warning: material \"everywhere\" has a specular colour with shininess 0: max(X, 0)^0 = "
+          "1 adds the whole specular colour wherever the light reaches\n" +
+          file +
+          ":6:27: warning: \"bounce\" computes the indirect light that the scene \"ambient\" (0.2, 0.2, "
+          "0.2, the default) already stands for: with both, indirect light is counted twice\n");
+}
+
+TEST(Cli, LintReportsErrorsLikeRender) {
+  Result r = run("lint " + data("bad_cutoff.json"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("bad_cutoff.json:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(": error: "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output, run("render " + data("bad_cutoff.json") + " -o /dev/null").output);
+  Result usage = run("lint " + data("tetra.obj"));
+  EXPECT_EQ(usage.status, 2) << usage.output;
+}
+
+TEST(Cli, AreaLightGlobalIlluminationAndEnergyConservingRender) {
+  // lint_clean.json has an area light, global illumination with bounce and
+  // "energy_conserving": true; --energy-conserving on a file without it changes the highlights.
+  fs::path dir = scratch_dir("lights");
+  fs::path lit = dir / "lit.png", plain = dir / "plain.png", energy = dir / "energy.png";
+  Result r = run("render " + data("lint_clean.json") + " -o " + lit.string() + " --threads 2 --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  softlight::Image img = softlight::read_png(lit.string());
+  EXPECT_EQ(img.width(), 96);
+  EXPECT_GT(img.pixel(48, 36).x, 0.1f);  // the red sphere in the middle is lit
+  r = run("render " + data("spheres.json") + " -o " + plain.string() + " --threads 2");
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = run("render " + data("spheres.json") + " -o " + energy.string() + " --threads 2 --energy-conserving");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const softlight::Image a = softlight::read_png(plain.string()), b = softlight::read_png(energy.string());
+  int changed = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) changed += a.pixel(x, y) == b.pixel(x, y) ? 0 : 1;
+  EXPECT_GT(changed, 100);
+  Result h = run("render --help");
+  EXPECT_NE(h.output.find("--energy-conserving"), std::string::npos);
+}
+
 TEST(Cli, VersionAndHelp) {
   Result v = run("--version");
   EXPECT_EQ(v.status, 0);

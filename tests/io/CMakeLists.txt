@@ -3,7 +3,7 @@
 softlight_test(io_test unit png_test.cpp golden_harness_test.cpp allocation_tracker.cpp)
 target_link_libraries(io_test PRIVATE softlight_golden PNG::PNG)
 # The scene file format: parse_scene on inline JSON, load_scene_file on tests/data/scenes.
-softlight_test(scene_file_test unit scene_file_test.cpp)
+softlight_test(scene_file_test unit scene_file_test.cpp scene_file_lights_test.cpp)
 # Scene files with mesh objects, loaded through load_model.
 softlight_test(scene_mesh_test unit scene_mesh_test.cpp)
 # Mesh import on tests/data/meshes and generated hostile inputs; the allocation tracker

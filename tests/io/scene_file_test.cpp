@@ -978,13 +978,13 @@ TEST(SceneFileMissing, LightKeysAtTheLight) {
   "lights": [
     {"direction": [0, -1, 0]}
   ]
-})", 3, 5, R"(light has no "type" ("directional", "point" or "spot"))"));
+})", 3, 5, R"(light has no "type" ("directional", "point", "spot" or "area"))"));
   // '{' 5, "type" 6..11, ':' 12, ' ' 13, the value at 14.
   EXPECT_TRUE(fails_at(R"({
   "lights": [
     {"type": "sun"}
   ]
-})", 3, 14, R"("type" must be "directional", "point" or "spot" (got "sun"))"));
+})", 3, 14, R"("type" must be "directional", "point", "spot" or "area" (got "sun"))"));
 }
 
 TEST(SceneFileMissing, ObjectShape) {
@@ -1031,7 +1031,7 @@ TEST(SceneFileLimits, Nesting) {
   // 64 levels parse; the scene then refuses the unknown key.
   const std::string ok = R"({"a": )" + std::string(63, '[') + std::string(63, ']') + "}";
   EXPECT_TRUE(fails_at(ok, 1, 2, R"(unknown key "a" in scene; expected "image", "camera", "shading", "ambient", )"
-                                 R"("lights", "materials" or "objects")"));
+                                 R"("lights", "materials", "objects" or "global_illumination")"));
 }
 
 TEST(SceneFileLimits, Lights) {
