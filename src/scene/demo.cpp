@@ -268,15 +268,135 @@ DemoScene smooth_vs_flat_normals() {
   return d;
 }
 
+// Objects to light: a sphere and a cube on a large grey floor.
+Scene objects_on_floor() {
+  Scene s;
+  s.camera.position = {0, 3.2f, 6.5f};
+  s.camera.target = {0, 0.6f, 0};
+  s.ambient = {0.03f, 0.03f, 0.03f};
+  Material sphere = red_plastic();
+  sphere.specular = {0.35f, 0.35f, 0.35f};
+  sphere.shininess = 20;
+  s.add(make_uv_sphere(0.8f, 64, 32), sphere, translate({-1.1f, 0.8f, 0}));
+  Material blue = sphere;
+  blue.ambient = {0.05f, 0.1f, 0.25f};
+  blue.diffuse = {0.15f, 0.3f, 0.8f, 1};
+  s.add(make_cube(1.2f), blue, translate({1.3f, 0.6f, 0.2f}) * rotate(25, {0, 1, 0}));
+  Material floor;
+  floor.ambient = {0.2f, 0.2f, 0.2f};
+  floor.diffuse = {0.6f, 0.6f, 0.6f, 1};
+  s.add(make_plane(14, 14, 48, 48), floor);
+  return s;
+}
+
+DemoScene area_light() {
+  // A point light and a 2 x 1.2 area light at the same place with the same power. A
+  // point light of colour c radiates 4 pi c; a one-sided cosine emitter of colour c'
+  // radiates pi c', so c' = 4 c. The area light spreads its highlight over the sphere
+  // and falls off more softly across the floor.
+  const Scene base = objects_on_floor();
+  const Vec3 at{0, 2.6f, 0.8f};
+  const Attenuation attenuation{1, 0, 0.12f};
+  const float c = 0.5f;
+  DemoScene d{"area-light", "a point light next to an area light of the same power", {}};
+  RenderOptions o = panel_options(400, 300);
+  Scene s = base;
+  PointLight point;
+  point.position = at;
+  point.color.diffuse = {c, c, c};
+  point.color.specular = {c, c, c};
+  point.attenuation = attenuation;
+  s.lights = {point};
+  d.panels.push_back({"point light", s, o});
+  s = base;
+  AreaLight area = AreaLight::rectangle(at, {1, 0, 0}, {0, 0, 0.6f});
+  area.color.diffuse = {4 * c, 4 * c, 4 * c};
+  area.color.specular = {4 * c, 4 * c, 4 * c};
+  area.attenuation = attenuation;
+  area.samples_u = 16;
+  area.samples_v = 10;
+  s.lights = {area};
+  d.panels.push_back({"area light 2 x 1.2, same power", s, o});
+  return d;
+}
+
+DemoScene global_illumination() {
+  // A warm emissive panel standing beside the objects, a dim sun from the side. Without
+  // global illumination emission only colours the panel itself; with it, VPLs on the
+  // panel light the floor and the near faces; with the bounce the sunlit floor also
+  // lights the shadowed undersides.
+  Scene s = objects_on_floor();
+  s.ambient = {0, 0, 0};
+  Material panel;
+  panel.ambient = {0, 0, 0};
+  panel.diffuse = {0, 0, 0, 1};
+  panel.emission = {2.0f, 1.5f, 0.9f};
+  // Upright, 1.6 wide and 1.2 tall, facing +x (make_plane faces +y; turn it about z).
+  s.add(make_plane(1.2f, 1.6f, 2, 2), panel, translate({-2.3f, 0.8f, 0.6f}) * rotate(-90, {0, 0, 1}));
+  DirectionalLight sun;
+  sun.direction = {-0.6f, -0.5f, -0.6f};
+  sun.color.diffuse = {0.35f, 0.35f, 0.4f};
+  sun.color.specular = {0.2f, 0.2f, 0.2f};
+  s.lights = {sun};
+  s.global_illumination.vpl_count = 256;
+  s.global_illumination.clamp = 0.25f;
+  DemoScene d{
+      "global-illumination", "an emissive panel beside objects, without and with global illumination", {}};
+  RenderOptions o = panel_options(400, 300);
+  d.panels.push_back({"global illumination off", s, o});
+  s.global_illumination.enabled = true;
+  d.panels.push_back({"256 VPLs on the panel", s, o});
+  s.global_illumination.bounce = true;
+  d.panels.push_back({"and 256 for one bounce", s, o});
+  return d;
+}
+
+DemoScene energy() {
+  // Spheres of shininess 4, 16, 64 and 128 with the same specular colour. As OpenGL
+  // computes it, the highlight shrinks at the same peak brightness, so its energy
+  // falls; normalised by (a + 8) / (8 pi) it gets brighter as it gets smaller.
+  Scene s;
+  s.camera.projection = Projection::kOrthographic;
+  s.camera.position = {0, 0, 10};
+  s.camera.height = 2.6f;
+  s.ambient = {0.05f, 0.05f, 0.05f};
+  const float shininess[] = {4, 16, 64, 128};
+  for (int i = 0; i < 4; ++i) {
+    Material m;
+    m.ambient = {0.1f, 0.1f, 0.15f};
+    m.diffuse = {0.2f, 0.25f, 0.5f, 1};
+    m.specular = {0.4f, 0.4f, 0.4f};
+    m.shininess = shininess[i];
+    s.add(make_uv_sphere(0.75f, 64, 32), m, translate({-2.4f + 1.6f * static_cast<float>(i), 0, 0}));
+  }
+  DirectionalLight key;
+  key.direction = {-0.4f, -0.5f, -1};
+  s.lights = {key};
+  DemoScene d{
+      "energy", "highlights at shininess 4, 16, 64, 128: as OpenGL computes them, and energy-conserving", {}};
+  RenderOptions o = panel_options(640, 220);
+  d.panels.push_back({"plain: shininess 4, 16, 64, 128", s, o});
+  o.energy_conserving = true;
+  d.panels.push_back({"energy-conserving (a + 8) / (8 pi)", s, o});
+  return d;
+}
+
 struct DemoEntry {
   const char* name;
   DemoScene (*make)();
 };
 
 constexpr DemoEntry kDemos[] = {
-    {"default", debugging_sphere},     {"phong-vs-blinn", phong_vs_blinn}, {"shading-modes", shading_modes},
-    {"ambient", ambient_vs_full},      {"clipping", clipping_error},       {"light-types", light_types},
+    {"default", debugging_sphere},
+    {"phong-vs-blinn", phong_vs_blinn},
+    {"shading-modes", shading_modes},
+    {"ambient", ambient_vs_full},
+    {"clipping", clipping_error},
+    {"light-types", light_types},
     {"normals", smooth_vs_flat_normals},
+    {"area-light", area_light},
+    {"global-illumination", global_illumination},
+    {"energy", energy},
 };
 
 }  // namespace
