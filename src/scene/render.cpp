@@ -5,9 +5,11 @@
 #include <string>
 
 #include "core/memory.hpp"
+#include "lighting/energy.hpp"
 #include "lighting/lighting.hpp"
 #include "raster/frame.hpp"
 #include "raster/pipeline.hpp"
+#include "scene/global_illumination.hpp"
 #include "softlight/error.hpp"
 #include "softlight/scene.hpp"
 
@@ -131,7 +133,8 @@ Image render(const Scene& scene, const RenderOptions& options) {
   model.reflection = options.reflection;
   model.viewer = options.viewer;
   model.clip_negative = options.clip_negative;
-  for (const Light& l : scene.lights) model.lights.push_back(to_eye_light(l, eye_from_world));
+  // Area lights become their samples and global illumination adds its VPLs here.
+  for (const Light& l : lights_to_render(scene)) model.lights.push_back(to_eye_light(l, eye_from_world));
 
   // Meshes without normals get smooth ones, made here on a copy.
   std::vector<std::shared_ptr<const Mesh>> generated;
@@ -155,6 +158,10 @@ Image render(const Scene& scene, const RenderOptions& options) {
     s.lighting = model;
     s.front = o.material;
     s.back = o.back_material.value_or(o.material);
+    if (options.energy_conserving) {
+      s.front = energy_conserving(s.front, options.reflection);
+      s.back = energy_conserving(s.back, options.reflection);
+    }
     s.shading = options.shading;
     s.flat_point = options.flat_point;
     s.two_sided = options.two_sided;
@@ -227,6 +234,7 @@ void RenderOverrides::apply_to(RenderOptions& o) const {
   if (background) o.background = *background;
   if (gamma) o.gamma = *gamma;
   if (two_sided) o.two_sided = *two_sided;
+  if (energy_conserving) o.energy_conserving = *energy_conserving;
 }
 
 }  // namespace softlight
