@@ -46,6 +46,34 @@ enum class RenderOutput {
   kSpecular,  // the specular term
   kNormal,    // the shading normal in eye space, mapped from [-1, 1] to [0, 1]
   kDepth,     // window depth as grey: 0 (black) at the near plane, 1 at the far plane
+  // The screen-space ambient-occlusion factor as grey (1 white: unoccluded), computed
+  // with RenderOptions::ssao's settings whether or not SSAO is enabled; background 1.
+  kAmbientOcclusion,
+};
+
+// Screen-space ambient occlusion (src/effects/ssao.hpp, docs/ssao-and-antialiasing.md):
+// a pass renders normals and depth, hemisphere samples around each visible point give
+// a factor in [0, 1], and the colour pass scales the ambient term by it (emission kept).
+struct SsaoOptions {
+  bool enabled = false;
+  float radius = 0.5f;    // hemisphere radius in eye-space units (> 0, finite)
+  int samples = 16;       // hemisphere samples per pixel, 1..kMaxSsaoSamples
+  float strength = 1.0f;  // factor = 1 - strength * occluded fraction, clamped; 0..kMaxSsaoStrength
+  bool blur = true;       // edge-preserving 5x5 blur that removes the per-pixel rotation pattern
+};
+constexpr int kMaxSsaoSamples = 256;
+constexpr float kMaxSsaoStrength = 16.0f;
+
+// Supersampling (anti-aliasing): where in each pixel the samples lie.
+enum class SamplePattern {
+  kOrderedGrid,  // a regular grid: 2x2, 4x2, 4x4
+  kRotatedGrid,  // a grid rotated so no two samples share a row or column (n-rooks)
+};
+
+// How samples are weighed into output pixels.
+enum class ResolveFilter {
+  kBox,   // each pixel averages its own samples
+  kTent,  // samples within one pixel of the pixel centre, weighed (1 - |dx|)(1 - |dy|)
 };
 
 struct RenderOptions {
@@ -74,6 +102,14 @@ struct RenderOptions {
   Gamma gamma = Gamma::kLinear;
   PixelFormat format = PixelFormat::kRgba8;  // kRgba32f keeps full precision (values in [0, 1])
   RenderOutput output = RenderOutput::kColor;
+  // Samples per pixel: 1, 4, 8 or 16. Each sample is a render with the projection moved
+  // by its sub-pixel offset, resolved in linear light before `gamma` is applied. Applies
+  // to kColor and the term outputs; kNormal, kDepth and kAmbientOcclusion are buffers
+  // and take one sample at the pixel centre.
+  int samples = 1;
+  SamplePattern sample_pattern = SamplePattern::kRotatedGrid;
+  ResolveFilter filter = ResolveFilter::kBox;
+  SsaoOptions ssao;
   // Clip the diffuse term at zero, max(N.L, 0), as the equation requires. false shows
   // the "negative light" error: a light behind the surface subtracts (for teaching).
   bool clip_negative = true;
@@ -94,6 +130,13 @@ struct RenderOverrides {
   std::optional<Vec4> background;
   std::optional<Gamma> gamma;
   std::optional<bool> two_sided;
+  std::optional<int> samples;
+  std::optional<SamplePattern> sample_pattern;
+  std::optional<ResolveFilter> filter;
+  std::optional<bool> ssao;
+  std::optional<float> ssao_radius, ssao_strength;
+  std::optional<int> ssao_samples;
+  std::optional<bool> ssao_blur;
 
   void apply_to(RenderOptions& options) const;
 };

@@ -45,7 +45,9 @@ constexpr int kMaxShapeCount = 1 << 26;
 
 constexpr std::string_view kTopKeys[] = {"image", "camera", "shading", "ambient", "lights", "materials",
                                          "objects"};
-constexpr std::string_view kImageKeys[] = {"width", "height", "background", "gamma"};
+constexpr std::string_view kImageKeys[] = {"width",   "height",         "background", "gamma",
+                                           "samples", "sample_pattern", "filter",     "ssao"};
+constexpr std::string_view kSsaoKeys[] = {"enabled", "radius", "samples", "strength", "blur"};
 constexpr std::string_view kCameraKeys[] = {"type", "position", "target", "up", "fov_y", "height", "near", "far"};
 constexpr std::string_view kShadingKeys[] = {"mode",     "reflection", "viewer",    "two_sided",
                                              "separate_specular", "cull", "flat_point"};
@@ -395,6 +397,33 @@ class Reader {
       constexpr std::string_view kGamma[] = {"linear", "srgb"};
       options.gamma = choice(*n, "gamma", kGamma) == 0 ? Gamma::kLinear : Gamma::kSrgb;
     }
+    if (const Node* n = doc_.find(v, "samples")) {
+      options.samples = integer(*n, "samples", 1, 16);
+      if (options.samples != 1 && options.samples != 4 && options.samples != 8 && options.samples != 16)
+        fail(*n, "\"samples\" must be 1, 4, 8 or 16 (got " + describe(*n) + ")");
+    }
+    if (const Node* n = doc_.find(v, "sample_pattern")) {
+      constexpr std::string_view kPatterns[] = {"ordered", "rotated"};
+      options.sample_pattern = choice(*n, "sample_pattern", kPatterns) == 0 ? SamplePattern::kOrderedGrid
+                                                                            : SamplePattern::kRotatedGrid;
+    }
+    if (const Node* n = doc_.find(v, "filter")) {
+      constexpr std::string_view kFilters[] = {"box", "tent"};
+      options.filter = choice(*n, "filter", kFilters) == 0 ? ResolveFilter::kBox : ResolveFilter::kTent;
+    }
+    if (const Node* n = doc_.find(v, "ssao")) read_ssao(*n, options.ssao);
+  }
+
+  void read_ssao(const Node& v, SsaoOptions& o) const {
+    object(v, "ssao");
+    check_keys(v, kSsaoKeys, "ssao");
+    // An "ssao" object turns SSAO on unless it says "enabled": false.
+    o.enabled = true;
+    if (const Node* n = doc_.find(v, "enabled")) o.enabled = boolean(*n, "enabled");
+    if (const Node* n = doc_.find(v, "radius")) o.radius = positive(*n, "radius");
+    if (const Node* n = doc_.find(v, "samples")) o.samples = integer(*n, "samples", 1, kMaxSsaoSamples);
+    if (const Node* n = doc_.find(v, "strength")) o.strength = between(*n, "strength", 0, kMaxSsaoStrength);
+    if (const Node* n = doc_.find(v, "blur")) o.blur = boolean(*n, "blur");
   }
 
   Camera read_camera(const Node& v) const {

@@ -268,15 +268,100 @@ DemoScene smooth_vs_flat_normals() {
   return d;
 }
 
+DemoScene ssao_demo() {
+  // Objects on a floor under a strong ambient light and a weak key light: without SSAO
+  // the ambient term is flat and objects float; with it, creases and contact points
+  // darken. The third panel shows the factors.
+  Scene s;
+  s.camera.position = {0, 3.2f, 6.5f};
+  s.camera.target = {0, 0.6f, 0};
+  s.camera.fov_y_degrees = 40;
+  s.ambient = {0.55f, 0.55f, 0.55f};
+  Material floor;
+  floor.ambient = {0.8f, 0.78f, 0.74f};
+  floor.diffuse = {0.35f, 0.34f, 0.32f, 1};
+  floor.specular = {0.05f, 0.05f, 0.05f};
+  s.add(make_plane(14, 14, 8, 8), floor);
+  Material clay = floor;
+  clay.ambient = {0.85f, 0.45f, 0.3f};
+  clay.diffuse = {0.4f, 0.2f, 0.13f, 1};
+  s.add(make_cube(1.2f), clay, translate({-1.6f, 0.6f, -0.3f}) * rotate(20, {0, 1, 0}));
+  s.add(make_cube(0.6f), clay, translate({-0.75f, 0.3f, 0.55f}) * rotate(-15, {0, 1, 0}));
+  Material teal = floor;
+  teal.ambient = {0.3f, 0.65f, 0.7f};
+  teal.diffuse = {0.12f, 0.3f, 0.32f, 1};
+  s.add(make_uv_sphere(0.7f, 64, 32), teal, translate({0.55f, 0.7f, -0.2f}));
+  s.add(make_torus(0.6f, 0.22f, 48, 24), clay, translate({2.0f, 0.22f, 0.4f}));
+  s.add(make_cylinder(0.3f, 2.0f, 48), teal, translate({1.3f, 1.0f, -1.6f}));
+  DirectionalLight key;
+  key.direction = {-0.4f, -1, -0.5f};
+  key.color.diffuse = {0.45f, 0.45f, 0.45f};
+  key.color.specular = {0.2f, 0.2f, 0.2f};
+  s.lights = {key};
+  DemoScene d{
+      "ssao", "objects on a floor under strong ambient light without and with SSAO, and the factors", {}};
+  RenderOptions o = panel_options(400, 300);
+  o.ssao.radius = 0.5f;
+  o.ssao.strength = 1.2f;
+  d.panels.push_back({"SSAO off", s, o});
+  o.ssao.enabled = true;
+  d.panels.push_back({"SSAO on (radius 0.5)", s, o});
+  o.output = RenderOutput::kAmbientOcclusion;
+  d.panels.push_back({"ambient-occlusion factor", s, o});
+  return d;
+}
+
+DemoScene antialiasing_demo() {
+  // Thin geometry and long straight edges: a fan of thin rods, a wire-thin torus and a
+  // turned cube, at 1, 4 and 16 samples per pixel (rotated grid, box filter).
+  Scene s;
+  s.camera.position = {0, 1.6f, 5.5f};
+  s.camera.target = {0, 0.7f, 0};
+  s.ambient = {0.1f, 0.1f, 0.1f};
+  Material white;
+  white.ambient = {0.3f, 0.3f, 0.3f};
+  white.diffuse = {0.85f, 0.85f, 0.85f, 1};
+  white.specular = {0.3f, 0.3f, 0.3f};
+  white.shininess = 30;
+  for (int i = 0; i < 9; ++i) {
+    const float angle = -60.0f + 15.0f * static_cast<float>(i);
+    s.add(make_cylinder(0.012f, 3.0f, 8), white,
+          translate({-1.4f, 0.0f, 0}) * rotate(angle, {0, 0, 1}) * translate({0, 1.5f, 0}));
+  }
+  Material gold = white;
+  gold.ambient = {0.25f, 0.2f, 0.07f};
+  gold.diffuse = {0.75f, 0.6f, 0.23f, 1};
+  s.add(make_torus(0.8f, 0.02f, 96, 8), gold, translate({1.0f, 1.3f, 0}) * rotate(70, {1, 0.3f, 0}));
+  s.add(make_cube(0.9f), red_plastic(), translate({1.1f, 0.2f, 0.6f}) * rotate(33, {0.2f, 1, 0.1f}));
+  Material floor = white;
+  floor.diffuse = {0.25f, 0.27f, 0.32f, 1};
+  floor.ambient = {0.1f, 0.1f, 0.12f};
+  add_tiled_floor(s, 14.0f, 28, floor, white);
+  DirectionalLight key;
+  key.direction = {-0.3f, -1, -0.6f};
+  key.color.diffuse = {0.8f, 0.8f, 0.8f};
+  s.lights = {key};
+  DemoScene d{
+      "antialiasing", "thin rods, a wire torus and a tiled floor at 1, 4 and 16 samples per pixel", {}};
+  RenderOptions o = panel_options(400, 300);
+  for (int n : {1, 4, 16}) {
+    o.samples = n;
+    d.panels.push_back({n == 1 ? "1 sample" : std::to_string(n) + " samples (rotated grid)", s, o});
+  }
+  return d;
+}
+
 struct DemoEntry {
   const char* name;
   DemoScene (*make)();
 };
 
 constexpr DemoEntry kDemos[] = {
-    {"default", debugging_sphere},     {"phong-vs-blinn", phong_vs_blinn}, {"shading-modes", shading_modes},
-    {"ambient", ambient_vs_full},      {"clipping", clipping_error},       {"light-types", light_types},
-    {"normals", smooth_vs_flat_normals},
+    {"default", debugging_sphere},       {"phong-vs-blinn", phong_vs_blinn},
+    {"shading-modes", shading_modes},    {"ambient", ambient_vs_full},
+    {"clipping", clipping_error},        {"light-types", light_types},
+    {"normals", smooth_vs_flat_normals}, {"ssao", ssao_demo},
+    {"antialiasing", antialiasing_demo},
 };
 
 }  // namespace

@@ -5,6 +5,9 @@
 #include <string>
 
 #include "core/memory.hpp"
+#include "core/thread_pool.hpp"
+#include "effects/ssao.hpp"
+#include "effects/supersample.hpp"
 #include "lighting/lighting.hpp"
 #include "raster/frame.hpp"
 #include "raster/pipeline.hpp"
@@ -46,6 +49,12 @@ struct Renderer {
   std::unique_ptr<Pipeline> pipeline;
   std::vector<float> depth;
   int threads = 0;
+  // For SSAO and supersampling: a pool for their per-row loops, a float RGBA image for
+  // the normal pass and the sample passes, and the SSAO inputs and factors.
+  std::unique_ptr<ThreadPool> pool;
+  std::vector<float> rgba;
+  SsaoBuffers ssao;
+  std::vector<float> ao;
 };
 
 std::mutex renderers_mutex;
@@ -113,7 +122,22 @@ Image render(const Scene& scene, const RenderOptions& options) {
     throw LimitError("image size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
                      " is outside 1.." + std::to_string(kMaxImageSide) + " per side");
   check_camera(scene.camera);
-  check_render_memory(options.width, options.height, options.format == PixelFormat::kRgba8 ? 4 : 16, scene.objects);
+  validate_samples(options.samples);
+  const RenderOutput out = options.output;
+  // SSAO changes only the ambient term; the ao output shows the factors themselves.
+  const bool want_ao =
+      out == RenderOutput::kAmbientOcclusion ||
+      (options.ssao.enabled && (out == RenderOutput::kColor || out == RenderOutput::kAmbient));
+  if (want_ao) validate_ssao(options.ssao);
+  // Buffers (normal, depth, ao) are not averaged: they take one sample at the centre.
+  const bool supersample = options.samples > 1 && out != RenderOutput::kNormal &&
+                           out != RenderOutput::kDepth && out != RenderOutput::kAmbientOcclusion;
+  // Extra bytes per pixel: the float image of the normal or sample passes (16), the SSAO
+  // positions, normals, coverage, factors and blur input (33), the resolve sums.
+  const int extra =
+      (want_ao || supersample ? 16 : 0) + (want_ao ? 33 : 0) + (supersample ? Resolver::kBytesPerPixel : 0);
+  check_render_memory(options.width, options.height, (options.format == PixelFormat::kRgba8 ? 4 : 16) + extra,
+                      scene.objects);
   Image image(options.width, options.height, options.format);
 
   const Mat4 eye_from_world = scene.camera.eye_from_world();
@@ -123,8 +147,13 @@ Image render(const Scene& scene, const RenderOptions& options) {
   frame.clear_color_value = options.background;
   frame.output = options.output;
   frame.tile_size = options.tile_size;
+  // Passes: the normal pass for SSAO, then one colour pass per sample.
+  const int passes = (want_ao ? 1 : 0) + (supersample ? options.samples : 1);
+  int pass = 0;
   if (options.progress)
-    frame.progress = [&options](int done, int total) { options.progress(static_cast<double>(done) / total); };
+    frame.progress = [&options, &pass, passes](int done, int total) {
+      options.progress((pass + static_cast<double>(done) / total) / passes);
+    };
 
   LightingModel model;
   model.scene_ambient = scene.ambient;
@@ -171,18 +200,73 @@ Image render(const Scene& scene, const RenderOptions& options) {
   }
 
   Renderer renderer = take_renderer(options.threads);
+  const std::size_t pixels = static_cast<std::size_t>(options.width) * options.height;
   std::vector<float>& depth = renderer.depth;
-  depth.resize(static_cast<std::size_t>(options.width) * options.height);
+  depth.resize(pixels);
   ColorTarget target;
-  target.data = image.data();
   target.width = options.width;
   target.height = options.height;
-  target.row_stride = static_cast<std::ptrdiff_t>(image.row_bytes());
-  target.format = options.format == PixelFormat::kRgba8 ? TargetFormat::kRgba8 : TargetFormat::kRgba32f;
-  target.gamma = options.gamma;
   target.clamp = false;
-  renderer.pipeline->render(frame, target, depth.data());
-  if (options.output == RenderOutput::kDepth) depth_to_grey(depth, frame.clip_from_eye, image);
+  // The float image the normal pass and the sample passes render into, in linear light.
+  auto float_target = [&] {
+    renderer.rgba.resize(pixels * 4);
+    ColorTarget t = target;
+    t.data = reinterpret_cast<std::uint8_t*>(renderer.rgba.data());
+    t.row_stride = static_cast<std::ptrdiff_t>(options.width) * 16;
+    t.format = TargetFormat::kRgba32f;
+    t.gamma = Gamma::kLinear;
+    return t;
+  };
+  if ((want_ao || supersample) && !renderer.pool)
+    renderer.pool = std::make_unique<ThreadPool>(options.threads);
+
+  if (want_ao) {
+    // Normals and depth first; alpha 0 marks the background.
+    frame.output = RenderOutput::kNormal;
+    frame.clear_color_value = {0, 0, 0, 0};
+    renderer.pipeline->render(frame, float_target(), depth.data());
+    ++pass;
+    ssao_buffers_from_normal_pass(depth.data(), renderer.rgba.data(), options.width, options.height,
+                                  frame.clip_from_eye, renderer.ssao);
+    renderer.ao.resize(pixels);
+    compute_ssao(renderer.ssao, options.ssao, renderer.ao.data(), renderer.pool.get());
+    if (out == RenderOutput::kAmbientOcclusion) {
+      for (int y = 0; y < options.height; ++y)
+        for (int x = 0; x < options.width; ++x) {
+          const float a = renderer.ao[static_cast<std::size_t>(y) * options.width + x];
+          image.set_pixel(x, y, {a, a, a, 1});
+        }
+      give_back(std::move(renderer));
+      return image;
+    }
+    frame.output = out;
+    frame.clear_color_value = options.background;
+    frame.ambient_occlusion = renderer.ao.data();
+  }
+
+  if (!supersample) {
+    target.data = image.data();
+    target.row_stride = static_cast<std::ptrdiff_t>(image.row_bytes());
+    target.format = options.format == PixelFormat::kRgba8 ? TargetFormat::kRgba8 : TargetFormat::kRgba32f;
+    target.gamma = options.gamma;
+    renderer.pipeline->render(frame, target, depth.data());
+    if (out == RenderOutput::kDepth) depth_to_grey(depth, frame.clip_from_eye, image);
+  } else {
+    // One render per sample with the projection moved by its offset: each sample's
+    // depth test is exact and memory does not grow with the sample count. The resolve
+    // works in linear light; gamma is applied once, at the end.
+    const std::vector<Vec2> offsets = sample_offsets(options.samples, options.sample_pattern);
+    Resolver resolver(options.width, options.height, offsets, options.filter);
+    const Mat4 centre = frame.clip_from_eye;
+    const ColorTarget pass_target = float_target();
+    for (int i = 0; i < options.samples; ++i, ++pass) {
+      frame.clip_from_eye =
+          jitter_projection(centre, offsets[static_cast<std::size_t>(i)], options.width, options.height);
+      renderer.pipeline->render(frame, pass_target, depth.data());
+      resolver.add(i, renderer.rgba.data(), renderer.pool.get());
+    }
+    resolver.finish(image, options.gamma, renderer.pool.get());
+  }
   give_back(std::move(renderer));
   return image;
 }
@@ -202,6 +286,14 @@ void RenderOverrides::apply_to(RenderOptions& o) const {
   if (background) o.background = *background;
   if (gamma) o.gamma = *gamma;
   if (two_sided) o.two_sided = *two_sided;
+  if (samples) o.samples = *samples;
+  if (sample_pattern) o.sample_pattern = *sample_pattern;
+  if (filter) o.filter = *filter;
+  if (ssao) o.ssao.enabled = *ssao;
+  if (ssao_radius) o.ssao.radius = *ssao_radius;
+  if (ssao_samples) o.ssao.samples = *ssao_samples;
+  if (ssao_strength) o.ssao.strength = *ssao_strength;
+  if (ssao_blur) o.ssao.blur = *ssao_blur;
 }
 
 }  // namespace softlight

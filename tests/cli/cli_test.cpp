@@ -259,4 +259,35 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_NE(h.output.find("demo"), std::string::npos);
 }
 
+TEST(Cli, AmbientOcclusionAovAndSsaoFlags) {
+  fs::path dir = scratch_dir("ao");
+  fs::path out = dir / "shot.png";
+  Result r = run("render " + data("spheres.json") + " -o " + out.string() +
+                 " --ssao on --ssao-radius 0.4 --ssao-samples 8 --ssao-strength 1.5 --aov ao --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  softlight::Image ao = softlight::read_png((dir / "shot.ao.png").string());
+  EXPECT_EQ(ao.width(), 160);
+  softlight::Vec4 corner = ao.pixel(0, 0);  // background or open floor: unoccluded
+  EXPECT_EQ(corner.x, 1.0f);
+  EXPECT_EQ(corner.x, corner.y);
+  Result bad = run("render " + data("spheres.json") + " -o " + out.string() + " --ssao-samples 300");
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--ssao-samples"), std::string::npos) << bad.output;
+}
+
+TEST(Cli, SamplesFlagTakes1_4_8Or16) {
+  fs::path dir = scratch_dir("samples");
+  fs::path out = dir / "aa.png";
+  Result r = run("render " + data("spheres.json") + " -o " + out.string() +
+                 " --samples 4 --sample-pattern ordered --filter tent --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(softlight::read_png(out.string()).width(), 160);
+  Result bad = run("render " + data("spheres.json") + " -o " + (dir / "bad.png").string() + " --samples 3");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("--samples"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(dir / "bad.png"));
+  Result pattern = run("render " + data("spheres.json") + " -o " + out.string() + " --sample-pattern hex");
+  EXPECT_EQ(pattern.status, 2);
+}
+
 }  // namespace
