@@ -42,6 +42,9 @@ struct CommonFlags {
   int width = 0, height = 0, threads = -1, tile_size = 0;
   std::string shading, reflection, viewer, background, gamma;
   bool quiet = false;
+  int samples = 0, ssao_samples = 0;
+  std::string sample_pattern, filter, ssao, ssao_blur;
+  float ssao_radius = 0, ssao_strength = -1;
 
   void add_to(CLI::App* app, bool output_required) {
     auto* o = app->add_option("-o,--output", output, "output PNG file, or - for standard output");
@@ -60,6 +63,23 @@ struct CommonFlags {
     app->add_option("--background", background, "background colour R,G,B or R,G,B,A in 0..1");
     app->add_option("--gamma", gamma, "output encoding: linear or srgb")->check(CLI::IsMember({"linear", "srgb"}));
     app->add_flag("--quiet", quiet, "no progress line");
+    app->add_option("--samples", samples, "anti-aliasing samples per pixel: 1, 4, 8 or 16")
+        ->check(CLI::IsMember({1, 4, 8, 16}));
+    app->add_option("--sample-pattern", sample_pattern, "sample positions: ordered or rotated (grid)")
+        ->check(CLI::IsMember({"ordered", "rotated"}));
+    app->add_option("--filter", filter, "resolve filter: box (the pixel's samples) or tent (2 pixels wide)")
+        ->check(CLI::IsMember({"box", "tent"}));
+    app->add_option("--ssao", ssao, "screen-space ambient occlusion: on or off")
+        ->check(CLI::IsMember({"on", "off"}));
+    app->add_option("--ssao-radius", ssao_radius, "SSAO radius in eye-space units (> 0)")
+        ->check(CLI::PositiveNumber);
+    app->add_option("--ssao-samples", ssao_samples, "SSAO hemisphere samples per pixel (1..256)")
+        ->check(CLI::Range(1, kMaxSsaoSamples));
+    app->add_option("--ssao-strength", ssao_strength,
+                    "SSAO strength: factor = 1 - strength * occluded fraction (0..16)")
+        ->check(CLI::Range(0.0f, kMaxSsaoStrength));
+    app->add_option("--ssao-blur", ssao_blur, "SSAO edge-preserving blur: on or off")
+        ->check(CLI::IsMember({"on", "off"}));
   }
 
   RenderOverrides overrides() const {
@@ -75,6 +95,16 @@ struct CommonFlags {
     if (!viewer.empty()) r.viewer = viewer == "local" ? Viewer::kLocal : Viewer::kInfinite;
     if (!gamma.empty()) r.gamma = gamma == "srgb" ? Gamma::kSrgb : Gamma::kLinear;
     if (!background.empty()) r.background = parse_colour(background);
+    if (samples > 0) r.samples = samples;
+    if (!sample_pattern.empty())
+      r.sample_pattern =
+          sample_pattern == "ordered" ? SamplePattern::kOrderedGrid : SamplePattern::kRotatedGrid;
+    if (!filter.empty()) r.filter = filter == "tent" ? ResolveFilter::kTent : ResolveFilter::kBox;
+    if (!ssao.empty()) r.ssao = ssao == "on";
+    if (ssao_radius > 0) r.ssao_radius = ssao_radius;
+    if (ssao_samples > 0) r.ssao_samples = ssao_samples;
+    if (ssao_strength >= 0) r.ssao_strength = ssao_strength;
+    if (!ssao_blur.empty()) r.ssao_blur = ssao_blur == "on";
     return r;
   }
 
@@ -216,7 +246,8 @@ RenderOutput parse_aov(const std::string& name) {
   if (name == "specular") return RenderOutput::kSpecular;
   if (name == "normal") return RenderOutput::kNormal;
   if (name == "depth") return RenderOutput::kDepth;
-  throw UsageError("--aov: unknown output '" + name + "' (ambient, diffuse, specular, normal, depth)");
+  if (name == "ao") return RenderOutput::kAmbientOcclusion;
+  throw UsageError("--aov: unknown output '" + name + "' (ambient, diffuse, specular, normal, depth, ao)");
 }
 
 int run_render(const std::string& input, const CommonFlags& flags, const std::vector<std::string>& aovs) {
@@ -299,7 +330,9 @@ int main(int argc, char** argv) {
   CLI::App* render_cmd = app.add_subcommand("render", "render a scene file (.json) or a mesh file to a PNG");
   render_cmd->add_option("input", input, "scene file (.json) or mesh (.obj .ply .stl .gltf .glb .off)")->required();
   render_flags.add_to(render_cmd, true);
-  render_cmd->add_option("--aov", aovs, "also write these beside the output: ambient, diffuse, specular, normal, depth")
+  render_cmd
+      ->add_option("--aov", aovs,
+                   "also write these beside the output: ambient, diffuse, specular, normal, depth, ao")
       ->delimiter(',');
 
   CLI::App* demo_cmd = app.add_subcommand("demo", "render a built-in scene to a PNG (softlight demo --list)");
