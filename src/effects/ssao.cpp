@@ -159,7 +159,8 @@ void ssao_buffers_from_normal_pass(const float* depth, const float* normal_rgba,
     }
 }
 
-void compute_ssao(const SsaoBuffers& in, const SsaoOptions& options, float* factors, ThreadPool* pool) {
+void compute_ssao(const SsaoBuffers& in, const SsaoOptions& options, float* factors, ThreadPool* pool,
+                  std::vector<float>* scratch) {
   validate_ssao(options);
   const int width = in.width, height = in.height;
   const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
@@ -169,7 +170,8 @@ void compute_ssao(const SsaoBuffers& in, const SsaoOptions& options, float* fact
   const float bias = kBias * radius;
   const float inv_count = 1.0f / static_cast<float>(options.samples);
   const Mat4& clip = in.clip_from_eye;
-  std::vector<float> raw;
+  std::vector<float> own;
+  std::vector<float>& raw = scratch ? *scratch : own;
   float* occlusion = factors;
   if (options.blur) {
     raw.resize(n);

@@ -37,6 +37,8 @@ void ssao_buffers_from_normal_pass(const float* depth, const float* normal_rgba,
 // Writes width * height factors in [0, 1] to `factors` (1 unoccluded, and for the
 // background). The result depends only on the buffers and options: not on `pool`'s
 // size nor on the order rows are computed in. `pool` may be null (one thread).
-void compute_ssao(const SsaoBuffers& buffers, const SsaoOptions& options, float* factors, ThreadPool* pool);
+// `scratch`, when given, holds the unblurred factors between calls.
+void compute_ssao(const SsaoBuffers& buffers, const SsaoOptions& options, float* factors, ThreadPool* pool,
+                  std::vector<float>* scratch = nullptr);
 
 }  // namespace softlight

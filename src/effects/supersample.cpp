@@ -72,12 +72,11 @@ Mat4 jitter_projection(const Mat4& clip_from_eye, Vec2 offset, int width, int he
          clip_from_eye;
 }
 
-Resolver::Resolver(int width, int height, const std::vector<Vec2>& offsets, ResolveFilter filter)
-    : width_(width),
-      height_(height),
-      offsets_(offsets),
-      filter_(filter),
-      sum_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0.0) {}
+Resolver::Resolver(int width, int height, const std::vector<Vec2>& offsets, ResolveFilter filter,
+                   std::vector<double>& sums)
+    : width_(width), height_(height), offsets_(offsets), filter_(filter), sum_(sums) {
+  sum_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+}
 
 void Resolver::add(int index, const float* rgba, ThreadPool* pool) {
   const Vec2 o = offsets_[static_cast<std::size_t>(index)];
@@ -86,8 +85,12 @@ void Resolver::add(int index, const float* rgba, ThreadPool* pool) {
     for_rows(height_, pool, [&](int y0, int y1) {
       const std::size_t begin = static_cast<std::size_t>(y0) * width_ * 4,
                         end = static_cast<std::size_t>(y1) * width_ * 4;
-      for (std::size_t i = begin; i < end; ++i) sum_[i] += rgba[i];
+      if (first_)
+        for (std::size_t i = begin; i < end; ++i) sum_[i] = rgba[i];
+      else
+        for (std::size_t i = begin; i < end; ++i) sum_[i] += rgba[i];
     });
+    first_ = false;
     return;
   }
   // Tent: the sample of neighbour (nx, ny) lies at (nx + o.x, ny + o.y) from this
@@ -103,6 +106,7 @@ void Resolver::add(int index, const float* rgba, ThreadPool* pool) {
     for (int y = y0; y < y1; ++y)
       for (int x = 0; x < width_; ++x) {
         double* s = &sum_[(static_cast<std::size_t>(y) * width_ + x) * 4];
+        double local[4] = {0, 0, 0, 0};
         for (int ny = -1; ny <= 1; ++ny) {
           const int qy = std::clamp(y + ny, 0, height_ - 1);
           for (int nx = -1; nx <= 1; ++nx) {
@@ -110,11 +114,13 @@ void Resolver::add(int index, const float* rgba, ThreadPool* pool) {
             if (weight == 0.0f) continue;
             const int qx = std::clamp(x + nx, 0, width_ - 1);
             const float* v = rgba + (static_cast<std::size_t>(qy) * width_ + qx) * 4;
-            for (int c = 0; c < 4; ++c) s[c] += double(weight) * v[c];
+            for (int c = 0; c < 4; ++c) local[c] += double(weight) * v[c];
           }
         }
+        for (int c = 0; c < 4; ++c) s[c] = first_ ? local[c] : s[c] + local[c];
       }
   });
+  first_ = false;
 }
 
 void Resolver::finish(Image& image, Gamma gamma, ThreadPool* pool) const {

@@ -31,7 +31,10 @@ Mat4 jitter_projection(const Mat4& clip_from_eye, Vec2 offset, int width, int he
 // exactly under the box filter (and under the tent, whose weights are dyadic).
 class Resolver {
  public:
-  Resolver(int width, int height, const std::vector<Vec2>& offsets, ResolveFilter filter);
+  // `sums` is the storage for the weighted sums (resized to width * height * 4), kept by
+  // the caller so repeated renders reuse it rather than fault in fresh memory.
+  Resolver(int width, int height, const std::vector<Vec2>& offsets, ResolveFilter filter,
+           std::vector<double>& sums);
   // Bytes per pixel the resolver holds.
   static constexpr int kBytesPerPixel = 32;
 
@@ -44,8 +47,9 @@ class Resolver {
   int width_, height_;
   std::vector<Vec2> offsets_;
   ResolveFilter filter_;
-  std::vector<double> sum_;  // RGBA per pixel
-  double weight_ = 0.0;      // total weight of one pixel (the same for all: edges clamp)
+  std::vector<double>& sum_;  // RGBA per pixel
+  bool first_ = true;         // the first sample writes the sums instead of adding
+  double weight_ = 0.0;       // total weight of one pixel (the same for all: edges clamp)
 };
 
 }  // namespace softlight

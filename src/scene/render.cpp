@@ -54,7 +54,8 @@ struct Renderer {
   std::unique_ptr<ThreadPool> pool;
   std::vector<float> rgba;
   SsaoBuffers ssao;
-  std::vector<float> ao;
+  std::vector<float> ao, ao_scratch;
+  std::vector<double> resolve_sums;
 };
 
 std::mutex renderers_mutex;
@@ -229,7 +230,7 @@ Image render(const Scene& scene, const RenderOptions& options) {
     ssao_buffers_from_normal_pass(depth.data(), renderer.rgba.data(), options.width, options.height,
                                   frame.clip_from_eye, renderer.ssao);
     renderer.ao.resize(pixels);
-    compute_ssao(renderer.ssao, options.ssao, renderer.ao.data(), renderer.pool.get());
+    compute_ssao(renderer.ssao, options.ssao, renderer.ao.data(), renderer.pool.get(), &renderer.ao_scratch);
     if (out == RenderOutput::kAmbientOcclusion) {
       for (int y = 0; y < options.height; ++y)
         for (int x = 0; x < options.width; ++x) {
@@ -256,7 +257,7 @@ Image render(const Scene& scene, const RenderOptions& options) {
     // depth test is exact and memory does not grow with the sample count. The resolve
     // works in linear light; gamma is applied once, at the end.
     const std::vector<Vec2> offsets = sample_offsets(options.samples, options.sample_pattern);
-    Resolver resolver(options.width, options.height, offsets, options.filter);
+    Resolver resolver(options.width, options.height, offsets, options.filter, renderer.resolve_sums);
     const Mat4 centre = frame.clip_from_eye;
     const ColorTarget pass_target = float_target();
     for (int i = 0; i < options.samples; ++i, ++pass) {

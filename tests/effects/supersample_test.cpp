@@ -191,7 +191,8 @@ TEST(Supersample, ConstantImagesResolveExactly) {
   for (ResolveFilter filter : {ResolveFilter::kBox, ResolveFilter::kTent})
     for (int n : {4, 8, 16}) {
       const auto offsets = sample_offsets(n, SamplePattern::kRotatedGrid);
-      Resolver r(7, 5, offsets, filter);
+      std::vector<double> sums;
+      Resolver r(7, 5, offsets, filter, sums);
       std::vector<float> rgba(7 * 5 * 4);
       for (std::size_t i = 0; i < rgba.size(); ++i) rgba[i] = value[i % 4];
       for (int i = 0; i < n; ++i) r.add(i, rgba.data(), nullptr);
@@ -224,7 +225,8 @@ TEST(Supersample, ConstantImagesResolveExactly) {
 TEST(Supersample, TentSpreadsIntoNeighboursAndKeepsTheTotal) {
   const int w = 9, h = 3;
   const auto offsets = sample_offsets(4, SamplePattern::kOrderedGrid);
-  Resolver r(w, h, offsets, ResolveFilter::kTent);
+  std::vector<double> sums;
+  Resolver r(w, h, offsets, ResolveFilter::kTent, sums);
   std::vector<float> rgba(w * h * 4, 0.0f);
   for (int y = 0; y < h; ++y) rgba[(y * w + 4) * 4] = 1.0f;
   for (int i = 0; i < 4; ++i) r.add(i, rgba.data(), nullptr);
