@@ -363,6 +363,75 @@ typedef double GLclampd;
 /* Texturing */
 #define GL_TEXTURE_1D                            0x0DE0
 #define GL_TEXTURE_2D                            0x0DE1
+#define GL_TEXTURE_WIDTH                         0x1000
+#define GL_TEXTURE_HEIGHT                        0x1001
+#define GL_TEXTURE_COMPONENTS                    0x1003
+#define GL_TEXTURE_INTERNAL_FORMAT               0x1003
+#define GL_TEXTURE_BORDER_COLOR                  0x1004
+#define GL_TEXTURE_BORDER                        0x1005
+#define GL_TEXTURE_RED_SIZE                      0x805C
+#define GL_TEXTURE_GREEN_SIZE                    0x805D
+#define GL_TEXTURE_BLUE_SIZE                     0x805E
+#define GL_TEXTURE_ALPHA_SIZE                    0x805F
+#define GL_TEXTURE_LUMINANCE_SIZE                0x8060
+#define GL_TEXTURE_INTENSITY_SIZE                0x8061
+#define GL_TEXTURE_PRIORITY                      0x8066
+#define GL_TEXTURE_RESIDENT                      0x8067
+#define GL_TEXTURE_BINDING_1D                    0x8068
+#define GL_TEXTURE_BINDING_2D                    0x8069
+#define GL_TEXTURE_MAG_FILTER                    0x2800
+#define GL_TEXTURE_MIN_FILTER                    0x2801
+#define GL_TEXTURE_WRAP_S                        0x2802
+#define GL_TEXTURE_WRAP_T                        0x2803
+#define GL_NEAREST                               0x2600
+#define GL_LINEAR                                0x2601
+#define GL_NEAREST_MIPMAP_NEAREST                0x2700
+#define GL_LINEAR_MIPMAP_NEAREST                 0x2701
+#define GL_NEAREST_MIPMAP_LINEAR                 0x2702
+#define GL_LINEAR_MIPMAP_LINEAR                  0x2703
+#define GL_REPEAT                                0x2901
+#define GL_CLAMP                                 0x2900
+#define GL_TEXTURE_ENV                           0x2300
+#define GL_TEXTURE_ENV_MODE                      0x2200
+#define GL_TEXTURE_ENV_COLOR                     0x2201
+#define GL_MODULATE                              0x2100
+#define GL_DECAL                                 0x2101
+#define GL_REPLACE                               0x1E01
+#define GL_PROXY_TEXTURE_1D                      0x8063
+#define GL_PROXY_TEXTURE_2D                      0x8064
+#define GL_INTENSITY                             0x8049
+#define GL_ALPHA4                                0x803B
+#define GL_ALPHA8                                0x803C
+#define GL_ALPHA12                               0x803D
+#define GL_ALPHA16                               0x803E
+#define GL_LUMINANCE4                            0x803F
+#define GL_LUMINANCE8                            0x8040
+#define GL_LUMINANCE12                           0x8041
+#define GL_LUMINANCE16                           0x8042
+#define GL_LUMINANCE4_ALPHA4                     0x8043
+#define GL_LUMINANCE6_ALPHA2                     0x8044
+#define GL_LUMINANCE8_ALPHA8                     0x8045
+#define GL_LUMINANCE12_ALPHA4                    0x8046
+#define GL_LUMINANCE12_ALPHA12                   0x8047
+#define GL_LUMINANCE16_ALPHA16                   0x8048
+#define GL_INTENSITY4                            0x804A
+#define GL_INTENSITY8                            0x804B
+#define GL_INTENSITY12                           0x804C
+#define GL_INTENSITY16                           0x804D
+#define GL_R3_G3_B2                              0x2A10
+#define GL_RGB4                                  0x804F
+#define GL_RGB5                                  0x8050
+#define GL_RGB8                                  0x8051
+#define GL_RGB10                                 0x8052
+#define GL_RGB12                                 0x8053
+#define GL_RGB16                                 0x8054
+#define GL_RGBA2                                 0x8055
+#define GL_RGBA4                                 0x8056
+#define GL_RGB5_A1                               0x8057
+#define GL_RGBA8                                 0x8058
+#define GL_RGB10_A2                              0x8059
+#define GL_RGBA12                                0x805A
+#define GL_RGBA16                                0x805B
 
 /* Utility */
 #define GL_VENDOR                                0x1F00
@@ -411,6 +480,9 @@ typedef double GLclampd;
 #define GL_SEPARATE_SPECULAR_COLOR               0x81FA
 #define GL_ALIASED_POINT_SIZE_RANGE              0x846D
 #define GL_ALIASED_LINE_WIDTH_RANGE              0x846E
+#define GL_CLAMP_TO_EDGE                         0x812F
+#define GL_TEXTURE_MAX_LEVEL                     0x813D
+#define GL_MIRRORED_REPEAT                       0x8370
 
 /* GL_EXT_rescale_normal, GL_EXT_separate_specular_color (core in OpenGL 1.2) */
 #define GL_RESCALE_NORMAL_EXT                    0x803A
@@ -602,6 +674,26 @@ GLAPI void GLAPIENTRY glLineWidth(GLfloat width);
 GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type, GLvoid *pixels);
 GLAPI void GLAPIENTRY glPixelStorei(GLenum pname, GLint param);
 GLAPI void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat param);
+GLAPI void GLAPIENTRY glGenTextures(GLsizei n, GLuint *textures);
+GLAPI void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint *textures);
+GLAPI void GLAPIENTRY glBindTexture(GLenum target, GLuint texture);
+GLAPI GLboolean GLAPIENTRY glIsTexture(GLuint texture);
+GLAPI void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height, GLint border, GLenum format, GLenum type, const GLvoid *pixels);
+GLAPI void GLAPIENTRY glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid *pixels);
+GLAPI void GLAPIENTRY glTexParameteri(GLenum target, GLenum pname, GLint param);
+GLAPI void GLAPIENTRY glTexParameterf(GLenum target, GLenum pname, GLfloat param);
+GLAPI void GLAPIENTRY glTexParameteriv(GLenum target, GLenum pname, const GLint *params);
+GLAPI void GLAPIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat *params);
+GLAPI void GLAPIENTRY glGetTexParameteriv(GLenum target, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetTexParameterfv(GLenum target, GLenum pname, GLfloat *params);
+GLAPI void GLAPIENTRY glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat *params);
+GLAPI void GLAPIENTRY glTexEnvi(GLenum target, GLenum pname, GLint param);
+GLAPI void GLAPIENTRY glTexEnvf(GLenum target, GLenum pname, GLfloat param);
+GLAPI void GLAPIENTRY glTexEnviv(GLenum target, GLenum pname, const GLint *params);
+GLAPI void GLAPIENTRY glTexEnvfv(GLenum target, GLenum pname, const GLfloat *params);
+GLAPI void GLAPIENTRY glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params);
 GLAPI void GLAPIENTRY glFlush(void);
 GLAPI void GLAPIENTRY glFinish(void);
 

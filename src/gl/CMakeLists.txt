@@ -11,6 +11,7 @@ add_library(softlight_gl_objects OBJECT
   matrix.cpp
   osmesa.cpp
   state.cpp
+  texture.cpp
   vertex.cpp)
 target_include_directories(softlight_gl_objects
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

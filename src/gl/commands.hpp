@@ -21,6 +21,7 @@ enum class Op : std::uint16_t {
   kTranslate, kRotate, kScale, kFrustum, kOrtho, kViewport, kDepthRange,
   kClearColor, kClearDepth, kClear, kDepthFunc, kDepthMask, kCullFace, kFrontFace,
   kPolygonMode, kScissor, kPointSize, kLineWidth, kListBase,
+  kBindTexture, kTexImage2D, kTexSubImage2D, kTexParameter, kTexEnv,
 };
 constexpr bool allowed_in_begin_end(Op op) { return op <= Op::kCallLists; }
 
@@ -34,6 +35,11 @@ inline float as_float(std::uint32_t w) { return std::bit_cast<float>(w); }
 
 // Appends a command to the list being compiled (lists.cpp).
 void record(Context& c, Op op, std::initializer_list<Word> payload);
+
+// Adds pixel data to the list being compiled; the index its command records, or
+// kNoImage when there is none or the list ran out of memory.
+constexpr std::uint32_t kNoImage = 0xFFFFFFFFu;
+std::uint32_t record_image(Context& c, std::shared_ptr<const std::vector<Vec4>> image);
 
 // Records the command when a list is being compiled, and returns from the calling
 // entry point unless the command must also be executed.
@@ -91,6 +97,16 @@ void assemble_retained(RetainedBlock& b);
 // having changed nothing, when the current state needs the commands themselves.
 bool draw_retained(Context& c, const std::shared_ptr<const RetainedBlock>& block);
 void list_base(Context& c, GLuint base);
+// Texturing (texture.cpp). `rgba` is the unpacked pixel data (width * height RGBA
+// values, rows bottom to top) or null.
+void bind_texture(Context& c, GLenum target, GLuint name);
+void tex_image_2d(Context& c, GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height,
+                  GLint border, GLenum format, GLenum type, const Vec4* rgba);
+void tex_sub_image_2d(Context& c, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
+                      GLsizei height, GLenum format, GLenum type, const Vec4* rgba);
+// `v` holds 4 values for GL_TEXTURE_BORDER_COLOR, else 1; `vector`: a v form.
+void tex_parameter(Context& c, GLenum target, GLenum pname, const float* v, bool vector);
+void tex_env(Context& c, GLenum target, GLenum pname, const float* v, bool vector);
 
 // Shared helpers.
 GLenum hint_value(const Context& c, GLenum target);  // 0 for an unknown target

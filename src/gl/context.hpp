@@ -8,12 +8,14 @@
 #include <GL/osmesa.h>
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <span>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "raster/frame.hpp"
@@ -47,6 +49,11 @@ constexpr std::size_t kFlushRetainedVertexCount = std::size_t(1) << 22;
 // requests are clamped to the maximum when drawing.
 constexpr float kMaxPointSize = 64.0f;
 constexpr float kMaxLineWidth = 64.0f;
+// GL_MAX_TEXTURE_SIZE: the engine's largest texture side. Images of more than
+// kMaxTextureTexels texels are refused with GL_OUT_OF_MEMORY.
+constexpr int kMaxTextureSize = kMaxTextureSide;
+// Levels glTexImage2D accepts: 0 .. log2(kMaxTextureSize).
+constexpr int kMaxTextureLevel = kMaxTextureLevels - 1;
 
 // One light's parameters as GL stores them (GL 2.1 table 6.11): position and spot
 // direction already in eye space, transformed by the modelview matrix current when
@@ -117,6 +124,45 @@ struct RetainedBlock {
   }
 };
 
+// One texture image as glTexImage2D specified it (GL 2.1 table 6.23), its texels
+// already expanded to RGBA the way the engine stores them (texture.hpp).
+struct TextureLevelState {
+  TextureImage image;  // width and height 0: not specified
+  GLint internal_format = 1;
+  TextureBaseFormat base = TextureBaseFormat::kLuminance;
+  bool specified() const { return image.width > 0 && image.height > 0; }
+};
+
+// A texture object (GL 2.1 section 3.8.12): its images and parameters (table 6.22),
+// and the engine texture built from them when a draw first needs it. The built
+// texture is immutable and shared with the frames that sample it, so respecifying or
+// deleting the object before they are rendered changes nothing they see.
+struct TextureObject {
+  GLuint name = 0;
+  bool bound = false;  // glIsTexture: a name is a texture once it has been bound
+  std::array<TextureLevelState, kMaxTextureLevels> levels;
+  GLenum min_filter = GL_NEAREST_MIPMAP_LINEAR, mag_filter = GL_LINEAR;
+  GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT;
+  Vec4 border_color{0, 0, 0, 0};
+  float priority = 1.0f;
+  // The engine texture of the images, for a mipmapped (all levels) or a level-0-only
+  // minification filter; reset by every image change.
+  std::shared_ptr<const Texture> built;
+  bool built_mipmapped = false;
+  bool built_valid = false;  // `built` is current (null: incomplete)
+};
+
+// The texture objects of a context and of contexts sharing its display lists, by
+// name. Name 0 is each context's own default texture (Context::default_texture).
+struct TextureStore {
+  std::unordered_map<GLuint, std::shared_ptr<TextureObject>> objects;
+  // Names glGenTextures returned that are not yet objects (not yet bound).
+  std::unordered_set<GLuint> reserved;
+  // Bumped by every change to a texture object, so that contexts sharing the objects
+  // take a new draw-state snapshot when one they may sample changes.
+  std::atomic<std::uint64_t> generation{0};
+};
+
 // A recorded display list: commands as a tagged vector of 32-bit words (lists.cpp),
 // and the blocks of it that replay as retained geometry.
 struct DisplayList {
@@ -128,8 +174,12 @@ struct DisplayList {
   };
   std::vector<Retained> retained;  // in word order
   std::size_t retained_bytes = 0;
+  // Pixel data of glTexImage2D / glTexSubImage2D commands, unpacked to RGBA when the
+  // list was compiled; commands refer to them by index.
+  std::vector<std::shared_ptr<const std::vector<Vec4>>> images;
+  std::size_t image_bytes = 0;
   // What the list counts against kListMemoryCap.
-  std::size_t bytes() const { return words.size() * sizeof(std::uint32_t); }
+  std::size_t bytes() const { return words.size() * sizeof(std::uint32_t) + image_bytes; }
 };
 
 // The display lists of a context, shared by contexts created with a share list.
@@ -140,6 +190,8 @@ struct ListStore {
   // Bytes of all lists' retained geometry, against a cap of their own so that
   // retaining never makes recording run out of memory sooner.
   std::size_t retained_bytes = 0;
+  // Texture objects are shared along with the lists, under the same mutex.
+  TextureStore textures;
 };
 
 // A draw issued since the last flush; the Frame's Draw is built from it at flush time,
@@ -150,6 +202,7 @@ struct PendingDraw {
   std::uint32_t first_index = 0, index_count = 0;
   std::uint32_t state = 0;  // index into Context::frame_states
   Mat4 eye_from_model;
+  Mat4 texture_matrix = Mat4::identity();
   // Set for a display list's retained geometry: the vertices are the block's arrays
   // and the indices `retained_indices`, not the context's arenas.
   std::shared_ptr<const RetainedBlock> block;
@@ -236,6 +289,21 @@ struct Context {
   int pack[6] = {0, 0, 0, 0, 0, 4};
   int unpack[6] = {0, 0, 0, 0, 0, 4};
 
+  // ---- texturing (tables 6.20 to 6.22)
+  bool texture_1d = false;  // stored; there are no 1D textures, so it never textures
+  bool texture_2d = false;
+  TextureObject default_texture;  // name 0, this context's own
+  std::shared_ptr<TextureObject> bound_texture;  // null: the default texture
+  TextureObject& texture_2d_object() { return bound_texture ? *bound_texture : default_texture; }
+  GLenum tex_env_mode = GL_MODULATE;
+  Vec4 tex_env_color{0, 0, 0, 0};
+  // Engine textures the pending draws sample, kept alive until they are rendered.
+  std::vector<std::shared_ptr<const Texture>> frame_textures;
+  // True when draws issued now are textured (GL_TEXTURE_2D on, bound texture complete).
+  bool texturing();
+  // Fills s.textures from the texturing state (state.cpp); locks the texture store.
+  void attach_textures(DrawState& s);
+
   // ---- vertex arrays (table 6.6)
   ArrayState vertex_array, normal_array, color_array, texcoord_array;
 
@@ -250,6 +318,8 @@ struct Context {
   GLuint compiling_list = 0;  // 0: not compiling
   GLenum compiling_mode = 0;
   std::vector<std::uint32_t> compiling_words;
+  std::vector<std::shared_ptr<const std::vector<Vec4>>> compiling_images;
+  std::size_t compiling_image_bytes = 0;
   bool compiling_overflowed = false;
   int list_depth = 0;  // nesting of glCallList execution
   // True when a command must be recorded into the list being compiled.
@@ -268,6 +338,7 @@ struct Context {
   std::vector<DrawState> frame_states;
   std::uint64_t state_serial = 1;        // bumped by every change that a DrawState holds
   std::uint64_t snapshot_serial = 0;     // serial of frame_states.back()
+  std::uint64_t snapshot_texture_generation = 0;  // TextureStore::generation seen by it
   bool pending_clear_color = false, pending_clear_depth = false;
   Vec4 pending_clear_color_value{0, 0, 0, 0};
   float pending_clear_depth_value = 1;

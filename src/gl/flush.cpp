@@ -51,6 +51,9 @@ void Context::flush() {
   if (!buffer || width < 1 || height < 1) {
     draws.clear();
     retained_vertices = 0;
+    frame_states.clear();
+    frame_textures.clear();
+    snapshot_serial = 0;
     pending_clear_color = pending_clear_depth = false;
     return;
   }
@@ -82,6 +85,7 @@ void Context::flush() {
         d.geometry.colors = b.colors;
         d.geometry.texcoords = b.texcoords;
         d.geometry.indices = p.retained_indices;
+        d.texture_matrix = p.texture_matrix;
         d.eye_from_model = p.eye_from_model;
         d.eye_from_model_normal = normal_matrix(p.eye_from_model);
         d.state = p.state;
@@ -93,6 +97,7 @@ void Context::flush() {
       d.geometry.colors = std::span<const Vec4>(colors.data() + p.first_vertex, p.vertex_count);
       d.geometry.texcoords = std::span<const Vec2>(texcoords.data() + p.first_vertex, p.vertex_count);
       d.geometry.indices = std::span<const std::uint32_t>(indices.data() + p.first_index, p.index_count);
+      d.texture_matrix = p.texture_matrix;
       d.eye_from_model = p.eye_from_model;
       d.eye_from_model_normal = normal_matrix(p.eye_from_model);
       d.state = p.state;
@@ -116,6 +121,9 @@ void Context::flush() {
   draws.clear();
   retained_vertices = 0;
   frame_states.clear();
+  // The engine textures the frame sampled may go now (their objects may be deleted
+  // or respecified already).
+  frame_textures.clear();
   snapshot_serial = 0;
   pending_clear_color = pending_clear_depth = false;
   pending_clear_rect = {};

@@ -73,6 +73,8 @@ bool enabled(const Context& c, GLenum cap, bool* known) {
     case GL_SCISSOR_TEST: return c.scissor_test;
     case GL_COLOR_MATERIAL: return c.color_material;
     case GL_DITHER: return c.dither;
+    case GL_TEXTURE_1D: return c.texture_1d;
+    case GL_TEXTURE_2D: return c.texture_2d;
     default: *known = false; return false;
   }
 }
@@ -192,6 +194,12 @@ bool query(Context& c, GLenum pname, Values& out) {
     case GL_MAX_TEXTURE_STACK_DEPTH: out.set(Kind::kInt, {kTextureStackDepth}); break;
     case GL_MAX_VIEWPORT_DIMS: out.set(Kind::kInt, {kMaxViewportSide, kMaxViewportSide}); break;
     case GL_MAX_CLIP_PLANES: out.set(Kind::kInt, {0}); break;
+    case GL_MAX_TEXTURE_SIZE: out.set(Kind::kInt, {kMaxTextureSize}); break;
+    // Texturing
+    case GL_TEXTURE_BINDING_1D: out.set(Kind::kInt, {0}); break;
+    case GL_TEXTURE_BINDING_2D:
+      out.set(Kind::kInt, {double(c.bound_texture ? c.bound_texture->name : 0)});
+      break;
     case GL_SUBPIXEL_BITS: out.set(Kind::kInt, {kSubpixelBits}); break;
     default: return false;
   }
@@ -313,7 +321,9 @@ const GLubyte* glGetString(Context& c, GLenum name) {
   static const char kVendor[] = "softlight";
   static const char kRenderer[] = "softlight CPU";
   static const char kVersion[] = "1.1 softlight 0.1";
-  static const char kExtensions[] = "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_WIN_phong_shading";
+  static const char kExtensions[] =
+      "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_WIN_phong_shading GL_EXT_bgra "
+      "GL_SGIS_texture_edge_clamp GL_ARB_texture_mirrored_repeat";
   const char* s = nullptr;
   switch (name) {
     case GL_VENDOR: s = kVendor; break;

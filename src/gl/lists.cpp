@@ -16,7 +16,7 @@ void record(Context& c, Op op, std::initializer_list<Word> payload) {
   const std::size_t bytes = (1 + payload.size()) * sizeof(std::uint32_t);
   {
     std::lock_guard<std::mutex> lock(c.list_store->mutex);
-    const std::size_t in_progress = c.compiling_words.size() * sizeof(std::uint32_t);
+    const std::size_t in_progress = c.compiling_words.size() * sizeof(std::uint32_t) + c.compiling_image_bytes;
     if (c.list_store->bytes + in_progress + bytes > kListMemoryCap) {
       c.compiling_overflowed = true;
       c.set_error(GL_OUT_OF_MEMORY);
@@ -25,6 +25,23 @@ void record(Context& c, Op op, std::initializer_list<Word> payload) {
   }
   c.compiling_words.push_back(static_cast<std::uint32_t>(op) | (static_cast<std::uint32_t>(payload.size()) << 16));
   for (Word w : payload) c.compiling_words.push_back(w.bits);
+}
+
+std::uint32_t record_image(Context& c, std::shared_ptr<const std::vector<Vec4>> image) {
+  if (!image || c.compiling_overflowed) return kNoImage;
+  const std::size_t bytes = image->size() * sizeof(Vec4);
+  {
+    std::lock_guard<std::mutex> lock(c.list_store->mutex);
+    const std::size_t in_progress = c.compiling_words.size() * sizeof(std::uint32_t) + c.compiling_image_bytes;
+    if (c.list_store->bytes + in_progress + bytes > kListMemoryCap) {
+      c.compiling_overflowed = true;
+      c.set_error(GL_OUT_OF_MEMORY);
+      return kNoImage;
+    }
+  }
+  c.compiling_images.push_back(std::move(image));
+  c.compiling_image_bytes += bytes;
+  return static_cast<std::uint32_t>(c.compiling_images.size() - 1);
 }
 
 namespace {
@@ -219,6 +236,27 @@ void execute(Context& c, const DisplayList& list) {
       case Op::kPointSize: point_size(c, f(0)); break;
       case Op::kLineWidth: line_width(c, f(0)); break;
       case Op::kListBase: list_base(c, a[0]); break;
+      case Op::kBindTexture: bind_texture(c, a[0], a[1]); break;
+      case Op::kTexImage2D: {
+        const Vec4* rgba = a[8] < list.images.size() ? list.images[a[8]]->data() : nullptr;
+        tex_image_2d(c, a[0], i32(1), i32(2), i32(3), i32(4), i32(5), a[6], a[7], rgba);
+        break;
+      }
+      case Op::kTexSubImage2D: {
+        const Vec4* rgba = a[8] < list.images.size() ? list.images[a[8]]->data() : nullptr;
+        tex_sub_image_2d(c, a[0], i32(1), i32(2), i32(3), i32(4), i32(5), a[6], a[7], rgba);
+        break;
+      }
+      case Op::kTexParameter: {
+        const float v[4] = {f(3), f(4), f(5), f(6)};
+        tex_parameter(c, a[0], a[1], v, a[2] != 0);
+        break;
+      }
+      case Op::kTexEnv: {
+        const float v[4] = {f(3), f(4), f(5), f(6)};
+        tex_env(c, a[0], a[1], v, a[2] != 0);
+        break;
+      }
     }
   }
 }
@@ -322,6 +360,8 @@ void glNewList(Context& c, GLuint list, GLenum mode) {
   c.compiling_list = list;
   c.compiling_mode = mode;
   c.compiling_words.clear();
+  c.compiling_images.clear();
+  c.compiling_image_bytes = 0;
   c.compiling_overflowed = false;
 }
 
@@ -330,6 +370,8 @@ void glEndList(Context& c) {
   auto list = std::make_shared<DisplayList>();
   list->words = std::move(c.compiling_words);
   list->words.shrink_to_fit();
+  list->images = std::move(c.compiling_images);
+  list->image_bytes = c.compiling_image_bytes;
   std::size_t other_bytes = 0;
   {
     std::lock_guard<std::mutex> lock(c.list_store->mutex);
@@ -356,6 +398,8 @@ void glEndList(Context& c) {
     slot = std::move(list);
   }
   c.compiling_words = {};
+  c.compiling_images = {};
+  c.compiling_image_bytes = 0;
   c.compiling_list = 0;
   c.compiling_mode = 0;
   c.compiling_overflowed = false;

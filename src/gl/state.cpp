@@ -158,12 +158,21 @@ DrawState Context::make_draw_state() const {
 }
 
 std::uint32_t Context::draw_state_index() {
+  if (texture_2d) {
+    const std::uint64_t generation = list_store->textures.generation.load(std::memory_order_relaxed);
+    if (generation != snapshot_texture_generation) {
+      snapshot_texture_generation = generation;
+      state_changed();
+    }
+  }
   if (!frame_states.empty() && snapshot_serial == state_serial) {
     const DrawState& last = frame_states.back();
     const float scale = rescale_normal && !normalize ? rescale_factor(modelview.top()) : 1.0f;
     if (last.normal_scale == scale) return static_cast<std::uint32_t>(frame_states.size() - 1);
   }
-  frame_states.push_back(make_draw_state());
+  DrawState s = make_draw_state();
+  attach_textures(s);
+  frame_states.push_back(std::move(s));
   snapshot_serial = state_serial;
   return static_cast<std::uint32_t>(frame_states.size() - 1);
 }
@@ -184,6 +193,8 @@ void enable(Context& c, GLenum cap, bool on) {
     case GL_DEPTH_TEST: c.depth_test = on; break;
     case GL_CULL_FACE: c.cull_face = on; break;
     case GL_SCISSOR_TEST: c.scissor_test = on; break;
+    case GL_TEXTURE_2D: c.texture_2d = on; break;
+    case GL_TEXTURE_1D: c.texture_1d = on; return;
     case GL_DITHER: c.dither = on; return;
     case GL_COLOR_MATERIAL:
       c.color_material = on;

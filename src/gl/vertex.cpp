@@ -26,6 +26,7 @@ void add_draw(Context& c, Primitive primitive, std::uint32_t first_vertex, std::
   if (!c.draws.empty()) {
     PendingDraw& last = c.draws.back();
     if (!last.block && last.primitive == primitive && last.state == state && same_matrix(last.eye_from_model, mv) &&
+        same_matrix(last.texture_matrix, c.texture.top()) &&
         last.first_vertex + last.vertex_count == first_vertex &&
         last.first_index + last.index_count == c.indices.size()) {
       const std::uint32_t offset = first_vertex - last.first_vertex;
@@ -43,6 +44,7 @@ void add_draw(Context& c, Primitive primitive, std::uint32_t first_vertex, std::
   d.index_count = static_cast<std::uint32_t>(local.size());
   d.state = state;
   d.eye_from_model = mv;
+  d.texture_matrix = c.texture.top();
   c.indices.insert(c.indices.end(), local.begin(), local.end());
   c.draws.push_back(d);
 }
@@ -262,6 +264,9 @@ bool draw_retained(Context& c, const std::shared_ptr<const RetainedBlock>& block
   if (c.in_begin_end) return false;
   const bool polygons = b.primitive == Primitive::kTriangles;
   if (polygons && (c.polygon_mode[0] != GL_FILL || c.polygon_mode[1] != GL_FILL)) return false;
+  // Vertices without texture coordinates of their own take the current ones, which
+  // the draw state does not carry: textured, they go through the commands.
+  if (b.texcoords.empty() && c.texturing()) return false;
   // The current values end with the block's last ones, and end() would snapshot the
   // state after all of them (colour material included).
   if (b.sets_normal) set_normal(c, b.last_normal);
@@ -290,6 +295,7 @@ bool draw_retained(Context& c, const std::shared_ptr<const RetainedBlock>& block
   d.index_count = static_cast<std::uint32_t>(idx.size());
   d.state = state;
   d.eye_from_model = c.modelview.top();
+  d.texture_matrix = c.texture.top();
   d.block = block;
   d.retained_indices = idx;
   c.draws.push_back(std::move(d));
