@@ -7,5 +7,6 @@ softlight_test(gl_test gl
   lists_test.cpp
   osmesa_test.cpp
   render_test.cpp
-  retained_lists_test.cpp)
+  retained_lists_test.cpp
+  texture_test.cpp)
 target_link_libraries(gl_test PRIVATE softlight::gl)
