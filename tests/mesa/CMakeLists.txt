@@ -64,6 +64,9 @@ set(mesa_programs
   depth_overlap
   unlit_colors
   points_lines
+  texture_checker_nearest
+  texture_sphere_mipmap
+  texture_decal_matrix
 )
 
 add_executable(mesa_compare mesa_compare.cpp)
