@@ -17,21 +17,40 @@ namespace {
 // Components per pixel of an external format, 0 for one not accepted.
 int format_components(GLenum format) {
   switch (format) {
-    case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE: return 1;
-    case GL_LUMINANCE_ALPHA: return 2;
-    case GL_RGB: case GL_BGR: return 3;
-    case GL_RGBA: case GL_BGRA: return 4;
-    default: return 0;
+    case GL_RED:
+    case GL_GREEN:
+    case GL_BLUE:
+    case GL_ALPHA:
+    case GL_LUMINANCE:
+      return 1;
+    case GL_LUMINANCE_ALPHA:
+      return 2;
+    case GL_RGB:
+    case GL_BGR:
+      return 3;
+    case GL_RGBA:
+    case GL_BGRA:
+      return 4;
+    default:
+      return 0;
   }
 }
 
 // Bytes per component of a pixel type, 0 for one not accepted.
 int type_bytes(GLenum type) {
   switch (type) {
-    case GL_UNSIGNED_BYTE: case GL_BYTE: return 1;
-    case GL_UNSIGNED_SHORT: case GL_SHORT: return 2;
-    case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT: return 4;
-    default: return 0;
+    case GL_UNSIGNED_BYTE:
+    case GL_BYTE:
+      return 1;
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT:
+      return 2;
+    case GL_UNSIGNED_INT:
+    case GL_INT:
+    case GL_FLOAT:
+      return 4;
+    default:
+      return 0;
   }
 }
 
@@ -40,29 +59,62 @@ int type_bytes(GLenum type) {
 // stored at full (float) precision.
 bool base_format_of(GLint internal_format, TextureBaseFormat& base) {
   switch (internal_format) {
-    case GL_ALPHA: case GL_ALPHA4: case GL_ALPHA8: case GL_ALPHA12: case GL_ALPHA16:
+    case GL_ALPHA:
+    case GL_ALPHA4:
+    case GL_ALPHA8:
+    case GL_ALPHA12:
+    case GL_ALPHA16:
       base = TextureBaseFormat::kAlpha;
       return true;
-    case 1: case GL_LUMINANCE: case GL_LUMINANCE4: case GL_LUMINANCE8: case GL_LUMINANCE12: case GL_LUMINANCE16:
+    case 1:
+    case GL_LUMINANCE:
+    case GL_LUMINANCE4:
+    case GL_LUMINANCE8:
+    case GL_LUMINANCE12:
+    case GL_LUMINANCE16:
       base = TextureBaseFormat::kLuminance;
       return true;
-    case 2: case GL_LUMINANCE_ALPHA: case GL_LUMINANCE4_ALPHA4: case GL_LUMINANCE6_ALPHA2:
-    case GL_LUMINANCE8_ALPHA8: case GL_LUMINANCE12_ALPHA4: case GL_LUMINANCE12_ALPHA12:
+    case 2:
+    case GL_LUMINANCE_ALPHA:
+    case GL_LUMINANCE4_ALPHA4:
+    case GL_LUMINANCE6_ALPHA2:
+    case GL_LUMINANCE8_ALPHA8:
+    case GL_LUMINANCE12_ALPHA4:
+    case GL_LUMINANCE12_ALPHA12:
     case GL_LUMINANCE16_ALPHA16:
       base = TextureBaseFormat::kLuminanceAlpha;
       return true;
-    case GL_INTENSITY: case GL_INTENSITY4: case GL_INTENSITY8: case GL_INTENSITY12: case GL_INTENSITY16:
+    case GL_INTENSITY:
+    case GL_INTENSITY4:
+    case GL_INTENSITY8:
+    case GL_INTENSITY12:
+    case GL_INTENSITY16:
       base = TextureBaseFormat::kIntensity;
       return true;
-    case 3: case GL_RGB: case GL_R3_G3_B2: case GL_RGB4: case GL_RGB5: case GL_RGB8: case GL_RGB10: case GL_RGB12:
+    case 3:
+    case GL_RGB:
+    case GL_R3_G3_B2:
+    case GL_RGB4:
+    case GL_RGB5:
+    case GL_RGB8:
+    case GL_RGB10:
+    case GL_RGB12:
     case GL_RGB16:
       base = TextureBaseFormat::kRgb;
       return true;
-    case 4: case GL_RGBA: case GL_RGBA2: case GL_RGBA4: case GL_RGB5_A1: case GL_RGBA8: case GL_RGB10_A2:
-    case GL_RGBA12: case GL_RGBA16:
+    case 4:
+    case GL_RGBA:
+    case GL_RGBA2:
+    case GL_RGBA4:
+    case GL_RGB5_A1:
+    case GL_RGBA8:
+    case GL_RGB10_A2:
+    case GL_RGBA12:
+    case GL_RGBA16:
       base = TextureBaseFormat::kRgba;
       return true;
-    default: return false;
+    default:
+      return false;
   }
 }
 
@@ -70,12 +122,18 @@ bool base_format_of(GLint internal_format, TextureBaseFormat& base) {
 // layout the engine stores (texture.hpp, TextureBaseFormat).
 Vec4 to_base_format(TextureBaseFormat base, Vec4 c) {
   switch (base) {
-    case TextureBaseFormat::kAlpha: return {0, 0, 0, c.w};
-    case TextureBaseFormat::kLuminance: return {c.x, c.x, c.x, 1};
-    case TextureBaseFormat::kLuminanceAlpha: return {c.x, c.x, c.x, c.w};
-    case TextureBaseFormat::kIntensity: return {c.x, c.x, c.x, c.x};
-    case TextureBaseFormat::kRgb: return {c.x, c.y, c.z, 1};
-    case TextureBaseFormat::kRgba: return c;
+    case TextureBaseFormat::kAlpha:
+      return {0, 0, 0, c.w};
+    case TextureBaseFormat::kLuminance:
+      return {c.x, c.x, c.x, 1};
+    case TextureBaseFormat::kLuminanceAlpha:
+      return {c.x, c.x, c.x, c.w};
+    case TextureBaseFormat::kIntensity:
+      return {c.x, c.x, c.x, c.x};
+    case TextureBaseFormat::kRgb:
+      return {c.x, c.y, c.z, 1};
+    case TextureBaseFormat::kRgba:
+      return c;
   }
   return c;
 }
@@ -91,14 +149,37 @@ float read_component(const unsigned char* p, GLenum type, bool swap) {
   std::memcpy(b, p, static_cast<std::size_t>(n));
   if (swap) std::reverse(b, b + n);
   switch (type) {
-    case GL_UNSIGNED_BYTE: return normalized(static_cast<GLubyte>(b[0]));
-    case GL_BYTE: return normalized(static_cast<GLbyte>(b[0]));
-    case GL_UNSIGNED_SHORT: { GLushort v; std::memcpy(&v, b, 2); return normalized(v); }
-    case GL_SHORT: { GLshort v; std::memcpy(&v, b, 2); return normalized(v); }
-    case GL_UNSIGNED_INT: { GLuint v; std::memcpy(&v, b, 4); return normalized(v); }
-    case GL_INT: { GLint v; std::memcpy(&v, b, 4); return normalized(v); }
-    case GL_FLOAT: { GLfloat v; std::memcpy(&v, b, 4); return v; }
-    default: return 0.0f;
+    case GL_UNSIGNED_BYTE:
+      return normalized(static_cast<GLubyte>(b[0]));
+    case GL_BYTE:
+      return normalized(static_cast<GLbyte>(b[0]));
+    case GL_UNSIGNED_SHORT: {
+      GLushort v;
+      std::memcpy(&v, b, 2);
+      return normalized(v);
+    }
+    case GL_SHORT: {
+      GLshort v;
+      std::memcpy(&v, b, 2);
+      return normalized(v);
+    }
+    case GL_UNSIGNED_INT: {
+      GLuint v;
+      std::memcpy(&v, b, 4);
+      return normalized(v);
+    }
+    case GL_INT: {
+      GLint v;
+      std::memcpy(&v, b, 4);
+      return normalized(v);
+    }
+    case GL_FLOAT: {
+      GLfloat v;
+      std::memcpy(&v, b, 4);
+      return v;
+    }
+    default:
+      return 0.0f;
   }
 }
 
@@ -141,9 +222,10 @@ std::vector<Vec4> unpack(const Context& c, GLsizei width, GLsizei height, GLenum
   const bool swap = c.unpack[0] != 0 && s > 1;
   const std::size_t row_groups = c.unpack[2] > 0 ? std::size_t(c.unpack[2]) : std::size_t(width);
   const std::size_t align = static_cast<std::size_t>(c.unpack[5]);
-  const std::size_t row_bytes = s >= align ? n * row_groups * s : (s * n * row_groups + align - 1) / align * align;
-  const unsigned char* base =
-      static_cast<const unsigned char*>(pixels) + std::size_t(c.unpack[3]) * row_bytes + std::size_t(c.unpack[4]) * n * s;
+  const std::size_t row_bytes =
+      s >= align ? n * row_groups * s : (s * n * row_groups + align - 1) / align * align;
+  const unsigned char* base = static_cast<const unsigned char*>(pixels) +
+                              std::size_t(c.unpack[3]) * row_bytes + std::size_t(c.unpack[4]) * n * s;
   std::vector<Vec4> out(std::size_t(width) * std::size_t(height));
   for (GLsizei y = 0; y < height; ++y) {
     const unsigned char* row = base + std::size_t(y) * row_bytes;
@@ -153,20 +235,41 @@ std::vector<Vec4> unpack(const Context& c, GLsizei width, GLsizei height, GLenum
       for (std::size_t k = 0; k < n; ++k) v[k] = read_component(g + k * s, type, swap);
       Vec4 rgba{0, 0, 0, 1};
       switch (format) {
-        case GL_RED: rgba.x = v[0]; break;
-        case GL_GREEN: rgba.y = v[0]; break;
-        case GL_BLUE: rgba.z = v[0]; break;
-        case GL_ALPHA: rgba = {0, 0, 0, v[0]}; break;
-        case GL_LUMINANCE: rgba = {v[0], v[0], v[0], 1}; break;
-        case GL_LUMINANCE_ALPHA: rgba = {v[0], v[0], v[0], v[1]}; break;
-        case GL_RGB: rgba = {v[0], v[1], v[2], 1}; break;
-        case GL_BGR: rgba = {v[2], v[1], v[0], 1}; break;
-        case GL_RGBA: rgba = {v[0], v[1], v[2], v[3]}; break;
-        case GL_BGRA: rgba = {v[2], v[1], v[0], v[3]}; break;
-        default: break;
+        case GL_RED:
+          rgba.x = v[0];
+          break;
+        case GL_GREEN:
+          rgba.y = v[0];
+          break;
+        case GL_BLUE:
+          rgba.z = v[0];
+          break;
+        case GL_ALPHA:
+          rgba = {0, 0, 0, v[0]};
+          break;
+        case GL_LUMINANCE:
+          rgba = {v[0], v[0], v[0], 1};
+          break;
+        case GL_LUMINANCE_ALPHA:
+          rgba = {v[0], v[0], v[0], v[1]};
+          break;
+        case GL_RGB:
+          rgba = {v[0], v[1], v[2], 1};
+          break;
+        case GL_BGR:
+          rgba = {v[2], v[1], v[0], 1};
+          break;
+        case GL_RGBA:
+          rgba = {v[0], v[1], v[2], v[3]};
+          break;
+        case GL_BGRA:
+          rgba = {v[2], v[1], v[0], v[3]};
+          break;
+        default:
+          break;
       }
-      out[std::size_t(y) * std::size_t(width) + std::size_t(x)] = {clamp01(rgba.x), clamp01(rgba.y), clamp01(rgba.z),
-                                                                   clamp01(rgba.w)};
+      out[std::size_t(y) * std::size_t(width) + std::size_t(x)] = {clamp01(rgba.x), clamp01(rgba.y),
+                                                                   clamp01(rgba.z), clamp01(rgba.w)};
     }
   }
   return out;
@@ -219,12 +322,18 @@ std::shared_ptr<const Texture> complete_texture(TextureObject& t) {
 
 TextureFilter to_filter(GLenum f) {
   switch (f) {
-    case GL_NEAREST: return TextureFilter::kNearest;
-    case GL_LINEAR: return TextureFilter::kLinear;
-    case GL_NEAREST_MIPMAP_NEAREST: return TextureFilter::kNearestMipmapNearest;
-    case GL_LINEAR_MIPMAP_NEAREST: return TextureFilter::kLinearMipmapNearest;
-    case GL_NEAREST_MIPMAP_LINEAR: return TextureFilter::kNearestMipmapLinear;
-    default: return TextureFilter::kLinearMipmapLinear;
+    case GL_NEAREST:
+      return TextureFilter::kNearest;
+    case GL_LINEAR:
+      return TextureFilter::kLinear;
+    case GL_NEAREST_MIPMAP_NEAREST:
+      return TextureFilter::kNearestMipmapNearest;
+    case GL_LINEAR_MIPMAP_NEAREST:
+      return TextureFilter::kLinearMipmapNearest;
+    case GL_NEAREST_MIPMAP_LINEAR:
+      return TextureFilter::kNearestMipmapLinear;
+    default:
+      return TextureFilter::kLinearMipmapLinear;
   }
 }
 
@@ -232,16 +341,21 @@ TextureFilter to_filter(GLenum f) {
 // engine clamps to the edge texel instead (docs/gl-support.md).
 TextureWrap to_wrap(GLenum w) {
   switch (w) {
-    case GL_REPEAT: return TextureWrap::kRepeat;
-    case GL_MIRRORED_REPEAT: return TextureWrap::kMirroredRepeat;
-    default: return TextureWrap::kClampToEdge;
+    case GL_REPEAT:
+      return TextureWrap::kRepeat;
+    case GL_MIRRORED_REPEAT:
+      return TextureWrap::kMirroredRepeat;
+    default:
+      return TextureWrap::kClampToEdge;
   }
 }
 
-bool is_wrap(GLenum w) { return w == GL_REPEAT || w == GL_CLAMP || w == GL_CLAMP_TO_EDGE || w == GL_MIRRORED_REPEAT; }
+bool is_wrap(GLenum w) {
+  return w == GL_REPEAT || w == GL_CLAMP || w == GL_CLAMP_TO_EDGE || w == GL_MIRRORED_REPEAT;
+}
 bool is_min_filter(GLenum f) {
-  return f == GL_NEAREST || f == GL_LINEAR || f == GL_NEAREST_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_NEAREST ||
-         f == GL_NEAREST_MIPMAP_LINEAR || f == GL_LINEAR_MIPMAP_LINEAR;
+  return f == GL_NEAREST || f == GL_LINEAR || f == GL_NEAREST_MIPMAP_NEAREST ||
+         f == GL_LINEAR_MIPMAP_NEAREST || f == GL_NEAREST_MIPMAP_LINEAR || f == GL_LINEAR_MIPMAP_LINEAR;
 }
 
 // An enum passed as a float parameter; 0 when it is not an integer.
@@ -295,8 +409,8 @@ void bind_texture(Context& c, GLenum target, GLuint name) {
   c.state_changed();
 }
 
-void tex_image_2d(Context& c, GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height,
-                  GLint border, GLenum format, GLenum type, const Vec4* rgba) {
+void tex_image_2d(Context& c, GLenum target, GLint level, GLint internal_format, GLsizei width,
+                  GLsizei height, GLint border, GLenum format, GLenum type, const Vec4* rgba) {
   if (GLenum e = check_tex_image(target, level, internal_format, width, height, border, format, type))
     return c.set_error(e);
   TextureBaseFormat base;
@@ -363,8 +477,11 @@ void tex_parameter(Context& c, GLenum target, GLenum pname, const float* v, bool
       if (!vector) return c.set_error(GL_INVALID_ENUM);
       t.border_color = {clamp01(v[0]), clamp01(v[1]), clamp01(v[2]), clamp01(v[3])};
       break;
-    case GL_TEXTURE_PRIORITY: t.priority = clamp01(v[0]); break;
-    default: return c.set_error(GL_INVALID_ENUM);
+    case GL_TEXTURE_PRIORITY:
+      t.priority = clamp01(v[0]);
+      break;
+    default:
+      return c.set_error(GL_INVALID_ENUM);
   }
   texture_changed(c, t, false);
 }
@@ -374,7 +491,8 @@ void tex_env(Context& c, GLenum target, GLenum pname, const float* v, bool vecto
   switch (pname) {
     case GL_TEXTURE_ENV_MODE: {
       const GLenum m = as_enum(v[0]);
-      if (m != GL_MODULATE && m != GL_DECAL && m != GL_BLEND && m != GL_REPLACE) return c.set_error(GL_INVALID_ENUM);
+      if (m != GL_MODULATE && m != GL_DECAL && m != GL_BLEND && m != GL_REPLACE)
+        return c.set_error(GL_INVALID_ENUM);
       c.tex_env_mode = m;
       break;
     }
@@ -382,7 +500,8 @@ void tex_env(Context& c, GLenum target, GLenum pname, const float* v, bool vecto
       if (!vector) return c.set_error(GL_INVALID_ENUM);
       c.tex_env_color = {clamp01(v[0]), clamp01(v[1]), clamp01(v[2]), clamp01(v[3])};
       break;
-    default: return c.set_error(GL_INVALID_ENUM);
+    default:
+      return c.set_error(GL_INVALID_ENUM);
   }
   c.state_changed();
 }
@@ -404,18 +523,32 @@ bool tex_parameter_values(Context& c, GLenum target, GLenum pname, float* out, i
   count = 1;
   color = false;
   switch (pname) {
-    case GL_TEXTURE_MIN_FILTER: out[0] = static_cast<float>(t.min_filter); break;
-    case GL_TEXTURE_MAG_FILTER: out[0] = static_cast<float>(t.mag_filter); break;
-    case GL_TEXTURE_WRAP_S: out[0] = static_cast<float>(t.wrap_s); break;
-    case GL_TEXTURE_WRAP_T: out[0] = static_cast<float>(t.wrap_t); break;
+    case GL_TEXTURE_MIN_FILTER:
+      out[0] = static_cast<float>(t.min_filter);
+      break;
+    case GL_TEXTURE_MAG_FILTER:
+      out[0] = static_cast<float>(t.mag_filter);
+      break;
+    case GL_TEXTURE_WRAP_S:
+      out[0] = static_cast<float>(t.wrap_s);
+      break;
+    case GL_TEXTURE_WRAP_T:
+      out[0] = static_cast<float>(t.wrap_t);
+      break;
     case GL_TEXTURE_BORDER_COLOR:
-      out[0] = t.border_color.x, out[1] = t.border_color.y, out[2] = t.border_color.z, out[3] = t.border_color.w;
+      out[0] = t.border_color.x, out[1] = t.border_color.y, out[2] = t.border_color.z,
+      out[3] = t.border_color.w;
       count = 4;
       color = true;
       break;
-    case GL_TEXTURE_PRIORITY: out[0] = t.priority; break;
-    case GL_TEXTURE_RESIDENT: out[0] = 1.0f; break;
-    default: return false;
+    case GL_TEXTURE_PRIORITY:
+      out[0] = t.priority;
+      break;
+    case GL_TEXTURE_RESIDENT:
+      out[0] = 1.0f;
+      break;
+    default:
+      return false;
   }
   return true;
 }
@@ -432,11 +565,21 @@ bool tex_level_parameter_value(Context& c, GLenum target, GLint level, GLenum pn
   std::lock_guard<std::mutex> lock(c.list_store->mutex);
   const TextureLevelState& l = c.texture_2d_object().levels[static_cast<std::size_t>(level)];
   switch (pname) {
-    case GL_TEXTURE_WIDTH: out = l.image.width; return true;
-    case GL_TEXTURE_HEIGHT: out = l.image.height; return true;
-    case GL_TEXTURE_INTERNAL_FORMAT: out = l.internal_format; return true;
-    case GL_TEXTURE_BORDER: out = 0; return true;
-    default: c.set_error(GL_INVALID_ENUM); return false;
+    case GL_TEXTURE_WIDTH:
+      out = l.image.width;
+      return true;
+    case GL_TEXTURE_HEIGHT:
+      out = l.image.height;
+      return true;
+    case GL_TEXTURE_INTERNAL_FORMAT:
+      out = l.internal_format;
+      return true;
+    case GL_TEXTURE_BORDER:
+      out = 0;
+      return true;
+    default:
+      c.set_error(GL_INVALID_ENUM);
+      return false;
   }
 }
 
@@ -448,10 +591,12 @@ bool tex_env_values(Context& c, GLenum target, GLenum pname, float* out, int& co
       count = 1;
       return true;
     case GL_TEXTURE_ENV_COLOR:
-      out[0] = c.tex_env_color.x, out[1] = c.tex_env_color.y, out[2] = c.tex_env_color.z, out[3] = c.tex_env_color.w;
+      out[0] = c.tex_env_color.x, out[1] = c.tex_env_color.y, out[2] = c.tex_env_color.z,
+      out[3] = c.tex_env_color.w;
       count = 4;
       return true;
-    default: return false;
+    default:
+      return false;
   }
 }
 
@@ -524,7 +669,8 @@ void glTexImage2D(Context& c, GLenum target, GLint level, GLint internalformat, 
             W(static_cast<std::uint32_t>(border)), W(format), W(type), W(image)});
     if (!c.executing()) return;
   }
-  tex_image_2d(c, target, level, internalformat, width, height, border, format, type, rgba ? rgba->data() : nullptr);
+  tex_image_2d(c, target, level, internalformat, width, height, border, format, type,
+               rgba ? rgba->data() : nullptr);
 }
 
 void glTexSubImage2D(Context& c, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
@@ -542,7 +688,8 @@ void glTexSubImage2D(Context& c, GLenum target, GLint level, GLint xoffset, GLin
             W(static_cast<std::uint32_t>(height)), W(format), W(type), W(image)});
     if (!c.executing()) return;
   }
-  tex_sub_image_2d(c, target, level, xoffset, yoffset, width, height, format, type, rgba ? rgba->data() : nullptr);
+  tex_sub_image_2d(c, target, level, xoffset, yoffset, width, height, format, type,
+                   rgba ? rgba->data() : nullptr);
 }
 
 namespace {
@@ -554,13 +701,15 @@ void tex_parameter_call(Context& c, GLenum target, GLenum pname, const float* v,
 }
 void tex_env_call(Context& c, GLenum target, GLenum pname, const float* v, bool vector) {
   const float four[4] = {v[0], vector ? v[1] : 0.0f, vector ? v[2] : 0.0f, vector ? v[3] : 0.0f};
-  SL_RECORD(Op::kTexEnv, W(target), W(pname), W(vector ? 1u : 0u), W(four[0]), W(four[1]), W(four[2]), W(four[3]));
+  SL_RECORD(Op::kTexEnv, W(target), W(pname), W(vector ? 1u : 0u), W(four[0]), W(four[1]), W(four[2]),
+            W(four[3]));
   tex_env(c, target, pname, four, vector);
 }
 // Integer vectors: colours convert as GL 2.1 table 2.9 says, anything else as is.
 void int_params(GLenum pname, GLenum color_pname, const GLint* params, float* v) {
   const int n = pname == color_pname ? 4 : 1;
-  for (int i = 0; i < n; ++i) v[i] = pname == color_pname ? normalized(params[i]) : static_cast<float>(params[i]);
+  for (int i = 0; i < n; ++i)
+    v[i] = pname == color_pname ? normalized(params[i]) : static_cast<float>(params[i]);
 }
 }  // namespace
 
@@ -591,7 +740,8 @@ void glGetTexParameteriv(Context& c, GLenum target, GLenum pname, GLint* params)
   bool color = false;
   if (!tex_parameter_values(c, target, pname, v, count, color)) return c.set_error(GL_INVALID_ENUM);
   if (!params) return;
-  for (int i = 0; i < count; ++i) params[i] = color ? color_to_int(v[i]) : static_cast<GLint>(std::lround(v[i]));
+  for (int i = 0; i < count; ++i)
+    params[i] = color ? color_to_int(v[i]) : static_cast<GLint>(std::lround(v[i]));
 }
 void glGetTexParameterfv(Context& c, GLenum target, GLenum pname, GLfloat* params) {
   float v[4];
