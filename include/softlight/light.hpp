@@ -27,6 +27,23 @@ struct Attenuation {
   static constexpr Attenuation inverse_square(float range) { return {1, 0, 1 / (range * range)}; }
 };
 
+// Shadow mapping for one light (docs/shadows.md). Directional lights use one
+// orthographic map fitted to the scene's bounding sphere, spot lights one perspective
+// map over their cone, point lights a cube of six maps. Shadowed points keep the
+// light's ambient term; its diffuse and specular terms are scaled by the fraction of
+// the filter's taps that see the light.
+struct Shadow {
+  bool enabled = false;
+  int resolution = 1024;  // map side in texels (each cube face for point lights), 16..8192
+  // Depth bias: a constant in scene units along the light's view, plus a slope-scaled
+  // part (glPolygonOffset's factor, applied when the map is rendered), plus an offset of
+  // the receiving point along its normal, in map texels. 0 for `bias` picks one texel.
+  float bias = 0.0f;
+  float slope_bias = 2.0f;
+  float normal_offset = 1.0f;
+  int pcf = 3;  // percentage-closer filter side: 1, 3, 5 or 7 bilinear taps
+};
+
 struct LightColors {
   Vec3 ambient{0, 0, 0};   // a_i
   Vec3 diffuse{1, 1, 1};   // d_i
@@ -38,12 +55,14 @@ struct LightColors {
 struct DirectionalLight {
   Vec3 direction{0, 0, -1};
   LightColors color;
+  Shadow shadow;
 };
 
 struct PointLight {
   Vec3 position{0, 0, 0};
   LightColors color;
   Attenuation attenuation;
+  Shadow shadow;
 };
 
 // A point light restricted to a cone around `direction`. Inside the cone the light is
@@ -55,6 +74,7 @@ struct SpotLight {
   float exponent = 0.0f;         // 0..128
   LightColors color;
   Attenuation attenuation;
+  Shadow shadow;
 };
 
 enum class AreaShape {
@@ -88,6 +108,7 @@ struct AreaLight {
   float radius = 0.5f;
   LightColors color;
   Attenuation attenuation;
+  Shadow shadow;
   int samples_u = 8;  // 1..kMaxAreaLightSamplesPerSide
   int samples_v = 8;  // 1..kMaxAreaLightSamplesPerSide
   std::uint32_t seed = 1;

@@ -105,6 +105,7 @@ std::vector<SpotLight> sample_area_light(const AreaLight& l) {
   spot.color.diffuse = l.color.diffuse * share;
   spot.color.specular = l.color.specular * share;
   spot.attenuation = l.attenuation;
+  spot.shadow = l.shadow;  // each sample casts its own shadow: together, soft shadows
   std::vector<SpotLight> samples;
   samples.reserve(static_cast<std::size_t>(nu * nv));
   for (int j = 0; j < nv; ++j)

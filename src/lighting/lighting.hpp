@@ -48,12 +48,17 @@ struct ShadePoints {
   const float* nz = nullptr;
   const float* color[4] = {nullptr, nullptr, nullptr, nullptr};
   int count = 0;
+  // Shadows: null, or one pointer per light of the model, each null (the light reaches
+  // every point) or `count` factors in [0, 1] that scale that light's diffuse and
+  // specular terms (its ambient term stays).
+  const float* const* visibility = nullptr;
 };
 
 // The terms of the equation per point, unclamped, RGB structure of arrays:
 //   ambient  = e + a_m a_scene + sum att spot a_m a_i
-//   diffuse  = sum att spot max(N.L, 0) d_m d_i
-//   specular = sum att spot f s_m s_i max(X, 0)^shininess
+//   diffuse  = sum att spot vis max(N.L, 0) d_m d_i
+//   specular = sum att spot vis f s_m s_i max(X, 0)^shininess
+// (vis: the light's visibility from ShadePoints::visibility, 1 without shadows)
 //   alpha    = the diffuse alpha of the material (or of the colour, under colour material)
 struct ShadeTerms {
   float* ambient[3] = {nullptr, nullptr, nullptr};

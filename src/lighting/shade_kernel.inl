@@ -33,7 +33,7 @@ template <bool kLocalViewer, bool kBlinn, bool kPositional, bool kSpot>
 void accumulate_light(const EyeLight& light, float shininess, float diffuse_floor, int n, const float* __restrict px,
                       const float* __restrict py, const float* __restrict pz,
                       const float* __restrict nx, const float* __restrict ny,
-                      const float* __restrict nz, const MaterialLanes& m,
+                      const float* __restrict nz, const float* __restrict vis, const MaterialLanes& m,
                       float* __restrict acc_a, float* __restrict acc_d, float* __restrict acc_s) {
   const float lx = light.position.x, ly = light.position.y, lz = light.position.z;
   const float sdx = light.spot_direction.x, sdy = light.spot_direction.y,
@@ -93,7 +93,8 @@ void accumulate_light(const EyeLight& light, float shininess, float diffuse_floo
       scale = directional_spot;
     }
     float n_dot_l = nx[i] * tlx + ny[i] * tly + nz[i] * tlz;
-    float diff = std::max(n_dot_l, diffuse_floor) * scale;
+    const float lit_scale = scale * vis[i];  // shadows dim diffuse and specular only
+    float diff = std::max(n_dot_l, diffuse_floor) * lit_scale;
 
     float vx, vy, vz;
     if constexpr (kLocalViewer) {
@@ -133,7 +134,7 @@ void accumulate_light(const EyeLight& light, float shininess, float diffuse_floo
       x = rx * vx + ry * vy + rz * vz;
     }
     float spec = detail::fast_pow(std::max(x, 0.0f), shininess);
-    spec = n_dot_l > 0.0f ? spec * scale : 0.0f;  // f_i: no highlight on the unlit side
+    spec = n_dot_l > 0.0f ? spec * lit_scale : 0.0f;  // f_i: no highlight on the unlit side
 
     acc_a[i] += scale * lar * amr[i];
     acc_a[kBlock + i] += scale * lag * amg[i];
@@ -149,19 +150,19 @@ void accumulate_light(const EyeLight& light, float shininess, float diffuse_floo
 
 template <bool kLocalViewer, bool kBlinn>
 void accumulate(const EyeLight& light, float shininess, float diffuse_floor, int n, const float* px, const float* py,
-                const float* pz, const float* nx, const float* ny, const float* nz,
+                const float* pz, const float* nx, const float* ny, const float* nz, const float* vis,
                 const MaterialLanes& m, float* acc_a, float* acc_d, float* acc_s) {
   bool positional = light.position.w != 0.0f;
   bool spot = positional && light.spot_cutoff_degrees != 180.0f;
   if (!positional)
     accumulate_light<kLocalViewer, kBlinn, false, false>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny,
-                                                          nz, m, acc_a, acc_d, acc_s);
+                                                          nz, vis, m, acc_a, acc_d, acc_s);
   else if (!spot)
     accumulate_light<kLocalViewer, kBlinn, true, false>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny,
-                                                         nz, m, acc_a, acc_d, acc_s);
+                                                         nz, vis, m, acc_a, acc_d, acc_s);
   else
     accumulate_light<kLocalViewer, kBlinn, true, true>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny, nz,
-                                                        m, acc_a, acc_d, acc_s);
+                                                        vis, m, acc_a, acc_d, acc_s);
 }
 
 }  // namespace
@@ -189,6 +190,8 @@ void shade(const LightingModel& model, const Material& material, ColorMaterial c
   const float diffuse_floor = model.clip_negative ? 0.0f : -std::numeric_limits<float>::infinity();
 
   alignas(64) float acc_a[3 * kBlock], acc_d[3 * kBlock], acc_s[3 * kBlock];
+  alignas(64) float ones[kBlock];
+  std::fill(ones, ones + kBlock, 1.0f);
   for (int base = 0; base < pts.count; base += kBlock) {
     const int n = std::min(kBlock, pts.count - base);
     MaterialLanes m;
@@ -218,15 +221,21 @@ void shade(const LightingModel& model, const Material& material, ColorMaterial c
     const float* nx = pts.nx + base;
     const float* ny = pts.ny + base;
     const float* nz = pts.nz + base;
-    for (const EyeLight& light : model.lights) {
+    for (std::size_t l = 0; l < model.lights.size(); ++l) {
+      const EyeLight& light = model.lights[l];
+      const float* vis = pts.visibility && pts.visibility[l] ? pts.visibility[l] + base : ones;
       if (local && blinn)
-        accumulate<true, true>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny, nz, m, acc_a, acc_d, acc_s);
+        accumulate<true, true>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny, nz, vis, m, acc_a, acc_d,
+                               acc_s);
       else if (local)
-        accumulate<true, false>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny, nz, m, acc_a, acc_d, acc_s);
+        accumulate<true, false>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny, nz, vis, m, acc_a, acc_d,
+                                acc_s);
       else if (blinn)
-        accumulate<false, true>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny, nz, m, acc_a, acc_d, acc_s);
+        accumulate<false, true>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny, nz, vis, m, acc_a, acc_d,
+                                acc_s);
       else
-        accumulate<false, false>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny, nz, m, acc_a, acc_d, acc_s);
+        accumulate<false, false>(light, shininess, diffuse_floor, n, px, py, pz, nx, ny, nz, vis, m, acc_a, acc_d,
+                                 acc_s);
     }
 
     for (int c = 0; c < 3; ++c) {

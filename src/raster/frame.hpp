@@ -58,6 +58,30 @@ struct DrawTextures {
   bool perturbs_normals() const { return normal.on() || bump.on(); }
 };
 
+// A depth map seen from a light: window depths in [0, 1] of the nearest surface, as
+// the pipeline renders them (row 0 at the top).
+struct ShadowMap {
+  Mat4 clip_from_eye;  // the camera's eye space to the map's clip space
+  int size = 0;        // size x size texels
+  std::vector<float> depth;
+  bool perspective = false;  // spot and point lights; orthographic for directional ones
+  float near_plane = 0.0f, far_plane = 1.0f;  // of the map's projection (light-space distances)
+  float texel_world = 0.0f;  // orthographic: a texel's side in eye-space units
+  float tan_half_fov = 0.0f;  // perspective: a texel's side is 2 z tan / size at distance z
+};
+
+// The shadow of one light: one map (directional, spot) or six (a point light's cube,
+// faces +x, -x, +y, -y, +z, -z of `axes`).
+struct LightShadow {
+  std::vector<ShadowMap> maps;
+  Vec3 position_eye{0, 0, 0};  // point lights: the light in the camera's eye space
+  Vec3 axes[6];                // point lights: each face's axis in the camera's eye space
+  float bias = 0.0f;           // constant depth bias in eye-space units along the light's view
+  float bias_texels = 0.0f;    // plus this many texel footprints at the receiving point
+  float normal_offset = 0.0f;  // receivers move this many texels along their normal
+  int pcf = 3;                 // percentage-closer filter: pcf x pcf bilinear taps
+};
+
 // Everything about how a draw is lit and tested that is fixed for the whole draw.
 struct DrawState {
   LightingModel lighting;  // lights already in eye space
@@ -89,6 +113,12 @@ struct DrawState {
   bool scissor_test = false;      // discard pixels outside `scissor` (GL_SCISSOR_TEST)
   WindowRect scissor;
   DrawTextures textures;
+  // Shadows: empty, or one entry per light of `lighting` (null: the light casts none).
+  // The LightShadows must outlive the render.
+  std::vector<const LightShadow*> shadows;
+  // glPolygonOffset: window depth += factor * max(|dz/dx|, |dz/dy|) + units * 2^-24 for
+  // triangles (shadow maps use the factor as their slope-scaled bias).
+  float polygon_offset_factor = 0.0f, polygon_offset_units = 0.0f;
 };
 
 enum class Primitive {
@@ -154,6 +184,9 @@ struct Frame {
   // pixel (emission is left alone). Pixels shaded per vertex or per face take
   // colour - (1 - factor) a_m a_scene, the scene-ambient part of their colour.
   const float* ambient_occlusion = nullptr;
+  // Visibility only: depth is tested and written, colour is neither read nor written
+  // (the ColorTarget's data may be null). Shadow maps are rendered this way.
+  bool depth_only = false;
   // Screen tile side in pixels; 0 means kDefaultTileSize (raster/pipeline.hpp lists the
   // sizes allowed: 8, 16, 32, 64). The image does not depend on it.
   int tile_size = 0;

@@ -9,6 +9,7 @@
 
 #include "core/thread_pool.hpp"
 #include "raster/pipeline_internal.hpp"
+#include "raster/shadow.hpp"
 #include "softlight/error.hpp"
 
 namespace softlight {
@@ -110,8 +111,9 @@ void light_vertices(const DrawState& s, RenderOutput output, VertexOut* out, int
         k.nz[i] = sign * v.normal[2];
         for (int c = 0; c < 4; ++c) k.col[c][i] = v.color[c];
       }
-      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), points_of(k, n),
-            terms_of(k));
+      ShadePoints points = points_of(k, n);
+      if (!s.shadows.empty()) points.visibility = shadow_factors(s.shadows, k, n);
+      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), points, terms_of(k));
       for (int i = 0; i < n; ++i) {
         VertexOut& v = out[base + i];
         if (side == 0)
@@ -330,6 +332,20 @@ void setup_screen_triangle(const SetupContext& ctx, const ScreenVertex* sv[3], c
   r.max_y =
       static_cast<std::int32_t>(std::min<std::int64_t>((max_y - kHalf) >> kSubpixelBits, ctx.scissor_y1 - 1));
   if (r.min_x > r.max_x || r.min_y > r.max_y) return;
+  if (ctx.polygon && (s.polygon_offset_factor != 0.0f || s.polygon_offset_units != 0.0f)) {
+    // glPolygonOffset: the depth plane's largest slope in pixels, times the factor, plus
+    // units of the smallest resolvable depth difference (2^-24 for these float depths).
+    const double x0 = r.x[0], y0 = r.y[0];
+    const double ex1 = (r.x[1] - x0) / kOne, ey1 = (r.y[1] - y0) / kOne;
+    const double ex2 = (r.x[2] - x0) / kOne, ey2 = (r.y[2] - y0) / kOne;
+    const double dz1 = double(r.z[1]) - r.z[0], dz2 = double(r.z[2]) - r.z[0];
+    const double det = ex1 * ey2 - ex2 * ey1;
+    const double dzdx = (dz1 * ey2 - dz2 * ey1) / det, dzdy = (dz2 * ex1 - dz1 * ex2) / det;
+    const double offset = s.polygon_offset_factor * std::max(std::fabs(dzdx), std::fabs(dzdy)) +
+                          s.polygon_offset_units * (1.0 / 16777216.0);
+    if (std::isfinite(offset))
+      for (float& z : r.z) z = static_cast<float>(z + offset);
+  }
   if (flat) {
     const float* col = r.back && s.two_sided ? flat->back : flat->front;
     const float* spec = r.back && s.two_sided ? flat->back_spec : flat->front_spec;
@@ -434,8 +450,9 @@ void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, cons
         k.nz[i] = normal.z;
         for (int c = 0; c < 4; ++c) k.col[c][i] = (v0.color[c] + v1.color[c] + v2.color[c]) * (1.0f / 3.0f);
       }
-      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), points_of(k, n),
-            terms_of(k));
+      ShadePoints points = points_of(k, n);
+      if (!s.shadows.empty()) points.visibility = shadow_factors(s.shadows, k, n);
+      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), points, terms_of(k));
       for (int i = 0; i < n; ++i) {
         FlatColors& f = out[base + i];
         if (side == 0)
@@ -578,6 +595,7 @@ TileState tile_state_of(const DrawState& s) {
   TileState t;
   t.lighting = &s.lighting;
   t.textures = s.textures.any() ? &s.textures : nullptr;
+  t.shadows = s.shadows.empty() ? nullptr : &s.shadows;
   t.front = s.front;
   t.back = s.back;
   t.color_material_front = s.color_material;
@@ -797,6 +815,7 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   job.depth = depth;
   job.tile_size = ctx.tile_size;
   job.ambient_occlusion = frame.ambient_occlusion;
+  job.depth_only = frame.depth_only;
   job.tiles_x = ctx.tiles_x;
   job.output = frame.output;
   job.clear_color = frame.clear_color;

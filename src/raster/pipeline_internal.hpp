@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "lighting/lighting.hpp"
 #include "raster/frame.hpp"
@@ -51,6 +52,7 @@ constexpr std::uint32_t kNoTriangle = 0xFFFFFFFFu;
 struct TileState {
   const LightingModel* lighting;
   const DrawTextures* textures;  // null when the draw has no texture on
+  const std::vector<const LightShadow*>* shadows;  // null when no light casts shadows
   Material front, back;
   Vec3 scene_ambient_front, scene_ambient_back;  // a_m a_scene of each side
   ColorMaterial color_material_front, color_material_back;
@@ -74,6 +76,7 @@ struct TileJob {
   ColorTarget target;
   float* depth;
   int tile_size;  // side of a tile in pixels, <= kMaxTileSize
+  bool depth_only;  // Frame::depth_only
   const float* ambient_occlusion;  // Frame::ambient_occlusion
   int tiles_x;
   RenderOutput output;
@@ -92,6 +95,9 @@ struct ShadeScratch {
   float amb[3][kCapacity], dif[3][kCapacity], spe[3][kCapacity], alpha[kCapacity];
   // Texture coordinates and their screen-space derivatives, for textured draws.
   float u[kCapacity], v[kCapacity], dudx[kCapacity], dvdx[kCapacity], dudy[kCapacity], dvdy[kCapacity];
+  // Shadow factors of the points, kCapacity per light, and a pointer per light.
+  std::vector<float> visibility;
+  std::vector<const float*> visibility_of;
 };
 
 // Tile scratch is laid out for the largest tile: pixel (x, y) of a tile at

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "raster/pipeline_internal.hpp"
+#include "raster/shadow.hpp"
 
 namespace softlight::raster::SOFTLIGHT_ISA {
 
@@ -190,6 +191,18 @@ void load_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts
           break;
         }
       }
+    }
+  }
+}
+
+// Depth only (Frame::depth_only): the tile's depths, cleared or loaded.
+void load_depth(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts) {
+  const int width = job.target.width;
+  for (int y = 0; y < h; ++y) {
+    const float* row = job.depth + static_cast<std::size_t>(y0 + y) * width + x0;
+    for (int x = 0; x < w; ++x) {
+      ts.id[y * kTileStride + x] = kNoTriangle;
+      ts.depth[y * kTileStride + x] = job.clear_depth ? job.clear_depth_value : row[x];
     }
   }
 }
@@ -572,7 +585,11 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
   // in its block.
   const int ox = x0 - x0 % kMaxTileSize, oy = y0 - y0 % kMaxTileSize;
   const int bx = x0 - ox, by = y0 - oy;
-  load_tile(job, x0, y0, w, h, ts);
+  if (job.depth_only) {
+    load_depth(job, x0, y0, w, h, ts);
+  } else {
+    load_tile(job, x0, y0, w, h, ts);
+  }
 
   // Visibility: depth test every covered sample, remember the winning triangle.
   for (int ci = 0; ci < job.chunk_count; ++ci) {
@@ -597,6 +614,13 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
         cover_fn(e, r, test, write, inv_area, dz1, dz2, px0, px1, py, ts.depth + i, ts.id + i, id);
       }
     }
+  }
+
+  if (job.depth_only) {
+    for (int y = 0; y < h; ++y)
+      std::memcpy(job.depth + static_cast<std::size_t>(y0 + y) * target.width + x0, ts.depth + y * kTileStride,
+                  sizeof(float) * static_cast<std::size_t>(w));
+    return;
   }
 
   // Shading: each visible pixel once, a run of same-triangle pixels in a row at a time.
@@ -627,6 +651,7 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
     terms.alpha = k.alpha;
     const Material& material = batch_back ? s.back : s.front;
     const ColorMaterial cm = batch_back ? s.color_material_back : s.color_material_front;
+    if (s.shadows) pts.visibility = shadow_factors(*s.shadows, k, batch);
     shade(*s.lighting, material, cm, pts, terms);
     if (job.ambient_occlusion) occlude_ambient(job, x0, y0, material, cm, batch, ts.batch_pixel, k);
     if (s.textures && job.output == RenderOutput::kColor) {

@@ -483,6 +483,7 @@ constexpr DemoEntry kDemos[] = {
     {"global-illumination", global_illumination},
     {"energy", energy},
     {"textures", textures_demo},
+    {"shadows", shadows_demo},
     {"ssao", ssao_demo},
     {"antialiasing", antialiasing_demo},
 };

@@ -9,4 +9,7 @@ namespace softlight {
 // each panel (demo_textures.cpp).
 DemoScene textures_demo();
 
+// Shadow maps of each light type (demo_shadows.cpp).
+DemoScene shadows_demo();
+
 }  // namespace softlight

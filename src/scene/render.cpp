@@ -12,6 +12,7 @@
 #include "lighting/lighting.hpp"
 #include "raster/frame.hpp"
 #include "raster/pipeline.hpp"
+#include "scene/shadows.hpp"
 #include "scene/global_illumination.hpp"
 #include "softlight/error.hpp"
 #include "softlight/scene.hpp"
@@ -117,6 +118,33 @@ void depth_to_grey(const std::vector<float>& depth, const Mat4& clip_from_eye, I
     }
 }
 
+bool casts_shadows(const std::vector<Light>& lights) {
+  for (const Light& l : lights)
+    if (std::visit([](const auto& x) { return x.shadow.enabled; }, l)) return true;
+  return false;
+}
+
+// A sphere holding every vertex of the scene, in world space.
+void scene_bounds(const Scene& scene, Vec3& centre, float& radius) {
+  Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  for (const Object& o : scene.objects)
+    for (const Vec3& p : o.mesh->positions) {
+      const Vec4 w = o.world_from_model * Vec4{p.x, p.y, p.z, 1.0f};
+      if (!(w.w != 0.0f)) continue;
+      const Vec3 q{w.x / w.w, w.y / w.w, w.z / w.w};
+      if (!std::isfinite(q.x + q.y + q.z)) continue;
+      lo = {std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z)};
+      hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
+    }
+  if (!(lo.x <= hi.x)) {
+    centre = {0, 0, 0};
+    radius = 1.0f;
+    return;
+  }
+  centre = (lo + hi) * 0.5f;
+  radius = length(hi - centre);
+}
+
 }  // namespace
 
 Image render(const Scene& scene, const RenderOptions& options) {
@@ -164,7 +192,8 @@ Image render(const Scene& scene, const RenderOptions& options) {
   model.viewer = options.viewer;
   model.clip_negative = options.clip_negative;
   // Area lights become their samples and global illumination adds its VPLs here.
-  for (const Light& l : lights_to_render(scene)) model.lights.push_back(to_eye_light(l, eye_from_world));
+  const std::vector<Light> lights = lights_to_render(scene);
+  for (const Light& l : lights) model.lights.push_back(to_eye_light(l, eye_from_world));
 
   // Meshes without normals get smooth ones, made here on a copy.
   std::vector<std::shared_ptr<const Mesh>> generated;
@@ -233,6 +262,17 @@ Image render(const Scene& scene, const RenderOptions& options) {
   }
 
   Renderer renderer = take_renderer(options.threads);
+  // Shadow maps, rendered with the same pipeline before the camera's passes.
+  std::vector<std::unique_ptr<LightShadow>> shadows;
+  if (casts_shadows(lights)) {
+    Vec3 centre;
+    float radius = 0.0f;
+    scene_bounds(scene, centre, radius);
+    shadows = render_shadow_maps(lights, frame, eye_from_world, centre, radius, *renderer.pipeline);
+    std::vector<const LightShadow*> per_light;
+    for (const auto& sh : shadows) per_light.push_back(sh.get());
+    for (DrawState& st : frame.states) st.shadows = per_light;
+  }
   const std::size_t pixels = static_cast<std::size_t>(options.width) * options.height;
   std::vector<float>& depth = renderer.depth;
   depth.resize(pixels);

@@ -4,3 +4,5 @@ softlight_test(effects_test unit texture_test.cpp texturing_test.cpp ../io/alloc
 # SSAO and supersampling (src/effects/ssao.cpp, supersample.cpp) through render().
 softlight_test(ssao_test unit ssao_test.cpp)
 softlight_test(supersample_test unit supersample_test.cpp)
+# Shadow maps through render().
+softlight_test(shadow_test unit shadow_test.cpp)
