@@ -25,6 +25,7 @@
 #include "io/scene_json.hpp"
 #include "softlight/error.hpp"
 #include "softlight/mesh_io.hpp"
+#include "scene/shadows.hpp"
 
 namespace softlight {
 
@@ -55,17 +56,20 @@ constexpr std::string_view kShadingKeys[] = {"mode",       "reflection",        
 constexpr std::string_view kMaterialKeys[] = {
     "ambient",      "diffuse",   "specular",  "shininess",  "emission",       "diffuse_map",  "specular_map",
     "emission_map", "alpha_map", "normal_map", "bump_map", "bump_scale", "texture_filter", "texture_wrap"};
-constexpr std::string_view kDirectionalKeys[] = {"type", "direction", "ambient", "diffuse", "specular"};
-constexpr std::string_view kPointKeys[] = {"type", "position", "ambient", "diffuse", "specular", "attenuation"};
-constexpr std::string_view kSpotKeys[] = {"type",    "position", "direction", "cutoff",     "exponent",
-                                          "ambient", "diffuse",  "specular",  "attenuation"};
+constexpr std::string_view kDirectionalKeys[] = {"type", "direction", "ambient", "diffuse", "specular", "shadow"};
+constexpr std::string_view kPointKeys[] = {"type",     "position",    "ambient", "diffuse",
+                                           "specular", "attenuation", "shadow"};
+constexpr std::string_view kSpotKeys[] = {"type",    "position", "direction", "cutoff",      "exponent",
+                                          "ambient", "diffuse",  "specular",  "attenuation", "shadow"};
 constexpr std::string_view kAreaKeys[] = {"type",        "shape",   "position", "half_u",  "half_v",
                                           "normal",      "radius",  "ambient",  "diffuse", "specular",
-                                          "attenuation", "samples", "seed"};
+                                          "attenuation", "samples", "seed",     "shadow"};
 // Every key any light takes, for "does not apply" messages.
 constexpr std::string_view kAllLightKeys[] = {
-    "type",        "position", "direction", "cutoff", "exponent", "ambient", "diffuse", "specular",
-    "attenuation", "shape",    "half_u",    "half_v", "normal",   "radius",  "samples", "seed"};
+    "type",        "position", "direction", "cutoff", "exponent", "ambient", "diffuse",
+    "specular",    "attenuation", "shape",  "half_u", "half_v",   "normal",  "radius",
+    "samples",     "seed",     "shadow"};
+constexpr std::string_view kShadowKeys[] = {"enabled", "resolution", "bias", "slope_bias", "normal_offset", "pcf"};
 constexpr std::string_view kGlobalIlluminationKeys[] = {"enabled", "vpl_count", "clamp", "bounce", "seed"};
 constexpr std::string_view kAttenuationKeys[] = {"linear", "inverse_square"};
 constexpr std::string_view kObjectKeys[] = {"mesh", "sphere",   "plane",         "cube",      "cylinder", "cone",
@@ -618,7 +622,37 @@ class Reader {
     for (std::uint32_t i = 0; i < v.count; ++i) scene.lights.push_back(read_light(doc_.child(v, i)));
   }
 
+  // A light with its "shadow": true, false, or an object of settings (enabled unless
+  // it says otherwise).
   Light read_light(const Node& v) const {
+    Light light = read_light_itself(v);
+    if (const Node* n = doc_.find(v, "shadow")) {
+      Shadow shadow;
+      if (n->kind == Kind::kObject) {
+        check_keys(*n, kShadowKeys, "shadow");
+        shadow.enabled = true;
+        if (const Node* e = doc_.find(*n, "enabled")) shadow.enabled = boolean(*e, "enabled");
+        if (const Node* e = doc_.find(*n, "resolution"))
+          shadow.resolution = integer(*e, "resolution", kMinShadowResolution, kMaxShadowResolution);
+        if (const Node* e = doc_.find(*n, "bias")) shadow.bias = between(*e, "bias", 0, 1e6);
+        if (const Node* e = doc_.find(*n, "slope_bias")) shadow.slope_bias = between(*e, "slope_bias", 0, 1e6);
+        if (const Node* e = doc_.find(*n, "normal_offset"))
+          shadow.normal_offset = between(*e, "normal_offset", 0, 1e6);
+        if (const Node* e = doc_.find(*n, "pcf")) {
+          shadow.pcf = integer(*e, "pcf", 1, 7);
+          if (shadow.pcf % 2 == 0) fail(*e, "\"pcf\" must be 1, 3, 5 or 7 (got " + describe(*e) + ")");
+        }
+      } else if (n->kind == Kind::kBoolean) {
+        shadow.enabled = boolean(*n, "shadow");
+      } else {
+        type_error(*n, "shadow", "true, false or a shadow object");
+      }
+      std::visit([&](auto& l) { l.shadow = shadow; }, light);
+    }
+    return light;
+  }
+
+  Light read_light_itself(const Node& v) const {
     if (v.kind != Kind::kObject) fail(v, "each of \"lights\" must be an object (got " + describe(v) + ")");
     constexpr std::string_view kTypes[] = {"directional", "point", "spot", "area"};
     const Node* type = doc_.find(v, "type");

@@ -14,3 +14,5 @@ softlight_test(mesh_import_test unit mesh_import_test.cpp allocation_tracker.cpp
 target_link_libraries(mesh_import_test PRIVATE nlohmann_json::nlohmann_json)
 # Texture maps from scene and MTL files.
 softlight_test(scene_textures_test unit scene_textures_test.cpp)
+# Light shadows in scene files.
+softlight_test(scene_shadows_test unit scene_shadows_test.cpp)
