@@ -65,6 +65,11 @@ struct Scene {
   Object& add(Mesh mesh, const Material& material, const Mat4& world_from_model = Mat4::identity());
 };
 
+// Most lights one render evaluates: the scene's lights with each area light counted as
+// its samples and global illumination's virtual point lights (every pixel loops over
+// all of them). More is a LimitError.
+constexpr std::size_t kMaxRenderLights = 65536;
+
 // Renders the scene to a new image of options.width x options.height in options.format.
 // Throws InputError for an invalid scene and LimitError for sizes beyond the limits.
 Image render(const Scene& scene, const RenderOptions& options);

@@ -119,11 +119,13 @@ DepthTest to_depth_test(GLenum func) {
 
 DrawState Context::make_draw_state() const {
   DrawState s;
+  auto model = std::make_shared<LightingModel>();
   for (const LightState& l : lights)
-    if (l.enabled) s.lighting.lights.push_back(to_eye_light(l));
-  s.lighting.scene_ambient = light_model_ambient.xyz();
-  s.lighting.reflection = Reflection::kBlinnPhong;
-  s.lighting.viewer = local_viewer ? Viewer::kLocal : Viewer::kInfinite;
+    if (l.enabled) model->lights.push_back(to_eye_light(l));
+  model->scene_ambient = light_model_ambient.xyz();
+  model->reflection = Reflection::kBlinnPhong;
+  model->viewer = local_viewer ? Viewer::kLocal : Viewer::kInfinite;
+  s.lighting = std::move(model);
   s.front = to_material(material[0]);
   s.back = to_material(material[1]);
   s.lit = lighting;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -84,7 +85,13 @@ struct LightShadow {
 
 // Everything about how a draw is lit and tested that is fixed for the whole draw.
 struct DrawState {
-  LightingModel lighting;  // lights already in eye space
+  // Lights already in eye space, shared by the draws that use them (null: no lights,
+  // GL's default scene ambient). lighting_model() reads it.
+  std::shared_ptr<const LightingModel> lighting;
+  const LightingModel& lighting_model() const {
+    static const LightingModel kNone;
+    return lighting ? *lighting : kNone;
+  }
   Material front;
   Material back;  // used for back faces when two_sided
   bool lit = true;  // false: the vertex colour as it is (glDisable(GL_LIGHTING))
@@ -113,9 +120,9 @@ struct DrawState {
   bool scissor_test = false;      // discard pixels outside `scissor` (GL_SCISSOR_TEST)
   WindowRect scissor;
   DrawTextures textures;
-  // Shadows: empty, or one entry per light of `lighting` (null: the light casts none).
+  // Shadows: null, or one entry per light of `lighting` (null: the light casts none).
   // The LightShadows must outlive the render.
-  std::vector<const LightShadow*> shadows;
+  std::shared_ptr<const std::vector<const LightShadow*>> shadows;
   // glPolygonOffset: window depth += factor * max(|dz/dx|, |dz/dy|) + units * 2^-24 for
   // triangles (shadow maps use the factor as their slope-scaled bias).
   float polygon_offset_factor = 0.0f, polygon_offset_units = 0.0f;

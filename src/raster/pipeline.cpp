@@ -112,8 +112,8 @@ void light_vertices(const DrawState& s, RenderOutput output, VertexOut* out, int
         for (int c = 0; c < 4; ++c) k.col[c][i] = v.color[c];
       }
       ShadePoints points = points_of(k, n);
-      if (!s.shadows.empty()) points.visibility = shadow_factors(s.shadows, k, n);
-      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), points, terms_of(k));
+      if (s.shadows) points.visibility = shadow_factors(*s.shadows, k, n);
+      shade(s.lighting_model(), material, side == 0 ? s.color_material : s.back_color(), points, terms_of(k));
       for (int i = 0; i < n; ++i) {
         VertexOut& v = out[base + i];
         if (side == 0)
@@ -129,6 +129,11 @@ void run_vertices(const Frame& frame, const Draw& draw, int begin, int end, Vert
                   ShadeScratch& scratch) {
   const DrawState& s = frame.states[draw.state];
   const DrawGeometry& g = draw.geometry;
+  const Mat4& m = draw.eye_from_model;
+  const float det = m.m[0][0] * (m.m[1][1] * m.m[2][2] - m.m[1][2] * m.m[2][1]) -
+                    m.m[0][1] * (m.m[1][0] * m.m[2][2] - m.m[1][2] * m.m[2][0]) +
+                    m.m[0][2] * (m.m[1][0] * m.m[2][1] - m.m[1][1] * m.m[2][0]);
+  const bool mirrored = det < 0.0f;
   for (int i = begin; i < end; ++i) {
     VertexOut& v = out[i - begin];
     std::memset(&v, 0, sizeof v);
@@ -166,7 +171,8 @@ void run_vertices(const Frame& frame, const Draw& draw, int begin, int end, Vert
       v.tangent[0] = e.x;
       v.tangent[1] = e.y;
       v.tangent[2] = e.z;
-      v.tangent[3] = t.w < 0.0f ? -1.0f : 1.0f;
+      // A mirroring transform flips cross(normal, tangent): the handedness flips with it.
+      v.tangent[3] = (t.w < 0.0f) != mirrored ? -1.0f : 1.0f;
     }
   }
   if (needs_vertex_lighting(s, g.primitive)) light_vertices(s, frame.output, out, end - begin, scratch);
@@ -451,8 +457,8 @@ void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, cons
         for (int c = 0; c < 4; ++c) k.col[c][i] = (v0.color[c] + v1.color[c] + v2.color[c]) * (1.0f / 3.0f);
       }
       ShadePoints points = points_of(k, n);
-      if (!s.shadows.empty()) points.visibility = shadow_factors(s.shadows, k, n);
-      shade(s.lighting, material, side == 0 ? s.color_material : s.back_color(), points, terms_of(k));
+      if (s.shadows) points.visibility = shadow_factors(*s.shadows, k, n);
+      shade(s.lighting_model(), material, side == 0 ? s.color_material : s.back_color(), points, terms_of(k));
       for (int i = 0; i < n; ++i) {
         FlatColors& f = out[base + i];
         if (side == 0)
@@ -593,15 +599,14 @@ const TileFn kRunTile = pick_tile_kernel();
 
 TileState tile_state_of(const DrawState& s) {
   TileState t;
-  t.lighting = &s.lighting;
+  t.lighting = &s.lighting_model();
   t.textures = s.textures.any() ? &s.textures : nullptr;
-  t.shadows = s.shadows.empty() ? nullptr : &s.shadows;
+  t.shadows = s.shadows.get();
   t.front = s.front;
   t.back = s.back;
   t.color_material_front = s.color_material;
   t.color_material_back = s.back_color();
-  t.scene_ambient_front = s.front.ambient * s.lighting.scene_ambient;
-  t.scene_ambient_back = s.back.ambient * s.lighting.scene_ambient;
+  t.scene_ambient = s.lighting_model().scene_ambient;
   t.shading = s.shading;
   t.depth_func = s.depth_func;
   t.lit = s.lit;

@@ -54,7 +54,7 @@ struct TileState {
   const DrawTextures* textures;  // null when the draw has no texture on
   const std::vector<const LightShadow*>* shadows;  // null when no light casts shadows
   Material front, back;
-  Vec3 scene_ambient_front, scene_ambient_back;  // a_m a_scene of each side
+  Vec3 scene_ambient;  // a_scene
   ColorMaterial color_material_front, color_material_back;
   ShadingMode shading;
   DepthTest depth_func;

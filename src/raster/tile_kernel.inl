@@ -562,13 +562,20 @@ void occlude_ambient(const TileJob& job, int x0, int y0, const Material& materia
   }
 }
 
-// Pixels lit per vertex or per face: the scene-ambient part a_m a_scene of their colour
-// is scaled by the occlusion factor (the rest of the ambient term is not known per pixel).
-void occlude_colors(const TileJob& job, int x, int y, int n, Vec3 scene_ambient, float (*out)[4]) {
+// Pixels lit per vertex or per face: the scene-ambient part a_m a_scene of their
+// primary colour (rows 0..2 of `primary`) is scaled by the occlusion factor; the rest of
+// the ambient term is not known per pixel. `am` holds per-pixel a_m under colour
+// material (null entries: the material's `ambient`).
+void occlude_primary(const TileJob& job, int x, int y, int n, Vec3 ambient, Vec3 scene_ambient,
+                     const float* const* am, float (*primary)[kMaxTileSize]) {
   const float* ao = job.ambient_occlusion + static_cast<std::size_t>(y) * job.target.width + x;
-  const float a[3] = {scene_ambient.x, scene_ambient.y, scene_ambient.z};
-  for (int j = 0; j < n; ++j)
-    for (int c = 0; c < 3; ++c) out[j][c] = clamp01(out[j][c] - (1.0f - ao[j]) * a[c]);
+  const float a[3] = {ambient.x, ambient.y, ambient.z};
+  const float sa[3] = {scene_ambient.x, scene_ambient.y, scene_ambient.z};
+  for (int c = 0; c < 3; ++c)
+    for (int j = 0; j < n; ++j) {
+      const float a_m = am[c] ? am[c][j] : a[c];
+      primary[c][j] -= (1.0f - ao[j]) * a_m * sa[c];
+    }
 }
 
 }  // namespace
@@ -753,31 +760,6 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
             continue;
           }
           const bool textured = s.textures && job.output == RenderOutput::kColor;
-          if (s.shading == ShadingMode::kFlat && textured) {
-            planes_of(r, lay.uv, 2);
-            for (int ch = 0; ch < 4; ++ch)
-              for (int j = 0; j < n; ++j) scratch[ch][j] = r.flat[ch];
-            for (int ch = 0; ch < 3; ++ch)
-              for (int j = 0; j < n; ++j) scratch[4 + ch][j] = r.flat_spec[ch];
-            float* prim[4] = {scratch[0], scratch[1], scratch[2], scratch[3]};
-            float* spec[3] = {scratch[4], scratch[5], scratch[6]};
-            const bool back_face = r.back && s.two_sided;
-            texture_run(s, s.lit ? (back_face ? s.back : s.front).emission : Vec3{}, 0, start, py, n, prim, spec,
-                        out);
-          } else if (s.shading == ShadingMode::kFlat) {
-            float c[4];
-            for (int ch = 0; ch < 3; ++ch) c[ch] = clamp01(r.flat[ch] + r.flat_spec[ch]);
-            c[3] = clamp01(r.flat[3]);
-            for (int j = 0; j < n; ++j)
-              for (int ch = 0; ch < 4; ++ch) out[j][ch] = c[ch];
-          }
-          if (s.shading == ShadingMode::kFlat) {
-            if (job.ambient_occlusion && s.lit && job.output != RenderOutput::kDiffuse &&
-                job.output != RenderOutput::kSpecular)
-              occlude_colors(job, x0 + start, y0 + py, n,
-                             r.back && s.two_sided ? s.scene_ambient_back : s.scene_ambient_front, out);
-            continue;
-          }
           if (!s.lit && textured) {
             for (int a = 0; a < 4; ++a) rows[a] = scratch[a];
             planes_of(r, lay.unlit, 6);
@@ -789,7 +771,7 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
             texture_run(s, Vec3{}, 4, start, py, n, prim, spec, out);
             continue;
           }
-          if (!s.lit) {
+          if (!s.lit && s.shading != ShadingMode::kFlat) {
             for (int a = 0; a < 4; ++a) rows[a] = scratch[a];
             planes_of(r, lay.unlit, 4);
             eval_planes(planes, start + bx, py + by, n, rows);
@@ -799,26 +781,49 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
             continue;
           }
           const bool back = r.back && s.two_sided;
-          if (s.shading == ShadingMode::kGouraud) {
-            for (int a = 0; a < 7; ++a) rows[a] = scratch[a];
-            planes_of(r, back ? lay.gouraud_back : lay.gouraud_front, textured ? 9 : 7);
-            planes.count = 7;
-            eval_planes(planes, start + bx, py + by, n, rows);
-            planes.count = textured ? 9 : 7;
+          if (s.shading != ShadingMode::kPhong) {
+            // Per-face or per-vertex colours: primary RGBA in scratch[0..3], the colour
+            // added after texturing (separate specular) in scratch[4..6].
+            const bool flat = s.shading == ShadingMode::kFlat;
+            if (flat) {
+              for (int ch = 0; ch < 4; ++ch)
+                for (int j = 0; j < n; ++j) scratch[ch][j] = r.flat[ch];
+              for (int ch = 0; ch < 3; ++ch)
+                for (int j = 0; j < n; ++j) scratch[4 + ch][j] = r.flat_spec[ch];
+              if (textured) planes_of(r, lay.uv, 2);
+            } else {
+              for (int a = 0; a < 7; ++a) rows[a] = scratch[a];
+              planes_of(r, back ? lay.gouraud_back : lay.gouraud_front, textured ? 9 : 7);
+              planes.count = 7;
+              eval_planes(planes, start + bx, py + by, n, rows);
+              planes.count = textured ? 9 : 7;
+            }
+            if (job.ambient_occlusion && s.lit && job.output != RenderOutput::kDiffuse &&
+                job.output != RenderOutput::kSpecular) {
+              // a_m: the material's, or the vertex colour under colour material.
+              const ColorMaterial cm = back ? s.color_material_back : s.color_material_front;
+              const float* am[3] = {nullptr, nullptr, nullptr};
+              if (cm == ColorMaterial::kAmbient || cm == ColorMaterial::kAmbientAndDiffuse) {
+                Planes colour;
+                make_planes(r, ox, oy, lay.unlit, 4, colour);
+                float* crow[4] = {scratch[8], scratch[9], scratch[10], scratch[11]};
+                eval_planes(colour, start + bx, py + by, n, crow);
+                for (int c = 0; c < 3; ++c) am[c] = scratch[8 + c];
+              }
+              occlude_primary(job, x0 + start, y0 + py, n, (back ? s.back : s.front).ambient, s.scene_ambient, am,
+                              scratch);
+            }
             if (textured) {
               float* prim[4] = {scratch[0], scratch[1], scratch[2], scratch[3]};
               float* spec[3] = {scratch[4], scratch[5], scratch[6]};
-              texture_run(s, (back ? s.back : s.front).emission, 7, start, py, n, prim, spec, out);
+              texture_run(s, s.lit ? (back ? s.back : s.front).emission : Vec3{}, flat ? 0 : 7, start, py, n, prim,
+                          spec, out);
             } else {
               for (int j = 0; j < n; ++j) {
                 for (int ch = 0; ch < 3; ++ch) out[j][ch] = clamp01(scratch[ch][j] + scratch[4 + ch][j]);
                 out[j][3] = clamp01(scratch[3][j]);
               }
             }
-            if (job.ambient_occlusion && job.output != RenderOutput::kDiffuse &&
-                job.output != RenderOutput::kSpecular)
-              occlude_colors(job, x0 + start, y0 + py, n, back ? s.scene_ambient_back : s.scene_ambient_front,
-                             out);
             continue;
           }
           // Phong: interpolate position, normal and colour; renormalize; light per pixel.

@@ -191,16 +191,33 @@ Image render(const Scene& scene, const RenderOptions& options) {
   model.reflection = options.reflection;
   model.viewer = options.viewer;
   model.clip_negative = options.clip_negative;
-  // Area lights become their samples and global illumination adds its VPLs here.
+  // Meshes are checked before anything reads them (global illumination samples the
+  // emissive ones). Area lights become their samples and global illumination adds its
+  // VPLs here; the total is bounded.
+  for (const Object& object : scene.objects) {
+    if (!object.mesh) throw InputError("scene object has no mesh");
+    object.mesh->validate();
+  }
+  std::size_t expanded = 0;
+  for (const Light& l : scene.lights)
+    expanded += std::holds_alternative<AreaLight>(l)
+                    ? std::size_t(std::max(std::get<AreaLight>(l).samples_u, 1)) *
+                          std::size_t(std::max(std::get<AreaLight>(l).samples_v, 1))
+                    : 1;
+  if (scene.global_illumination.enabled)
+    expanded += std::size_t(std::max(scene.global_illumination.vpl_count, 0)) * (scene.global_illumination.bounce ? 2 : 1);
+  if (expanded > kMaxRenderLights)
+    throw LimitError("the scene has " + std::to_string(expanded) +
+                     " lights once area lights are sampled and global illumination is added; at most " +
+                     std::to_string(kMaxRenderLights) + " are rendered");
   const std::vector<Light> lights = lights_to_render(scene);
   for (const Light& l : lights) model.lights.push_back(to_eye_light(l, eye_from_world));
 
+  const auto shared_model = std::make_shared<const LightingModel>(std::move(model));
   // Meshes without normals get smooth ones, made here on a copy.
   std::vector<std::shared_ptr<const Mesh>> generated;
   std::vector<std::shared_ptr<std::vector<Vec4>>> tangents;
   for (const Object& object : scene.objects) {
-    if (!object.mesh) throw InputError("scene object has no mesh");
-    object.mesh->validate();
     const Mesh* mesh = object.mesh.get();
     if (mesh->normals.empty()) {
       auto with_normals = std::make_shared<Mesh>(*mesh);
@@ -214,7 +231,7 @@ Image render(const Scene& scene, const RenderOptions& options) {
     const bool bumps = maps && (o.maps.normal.on() || o.maps.bump.on()) && options.shading == ShadingMode::kPhong;
     if (bumps) tangents.push_back(std::make_shared<std::vector<Vec4>>(generate_tangents(*mesh)));
     DrawState s;
-    s.lighting = model;
+    s.lighting = shared_model;
     s.front = o.material;
     s.back = o.back_material.value_or(o.material);
     if (options.energy_conserving) {
@@ -269,8 +286,8 @@ Image render(const Scene& scene, const RenderOptions& options) {
     float radius = 0.0f;
     scene_bounds(scene, centre, radius);
     shadows = render_shadow_maps(lights, frame, eye_from_world, centre, radius, *renderer.pipeline);
-    std::vector<const LightShadow*> per_light;
-    for (const auto& sh : shadows) per_light.push_back(sh.get());
+    auto per_light = std::make_shared<std::vector<const LightShadow*>>();
+    for (const auto& sh : shadows) per_light->push_back(sh.get());
     for (DrawState& st : frame.states) st.shadows = per_light;
   }
   const std::size_t pixels = static_cast<std::size_t>(options.width) * options.height;

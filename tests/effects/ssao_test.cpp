@@ -189,11 +189,13 @@ TEST(Ssao, ForcedFactorsScaleTheAmbientTerm) {
       frame.output = mode == ShadingMode::kPhong ? RenderOutput::kAmbient : RenderOutput::kColor;
       frame.ambient_occlusion = occluded ? ao.data() : nullptr;
       DrawState st;
-      st.lighting.scene_ambient = scene_ambient;
+      auto model = std::make_shared<LightingModel>();
+      model->scene_ambient = scene_ambient;
       EyeLight light;
       light.position = {0, 0, 1, 0};
       light.diffuse = {1, 1, 1};
-      st.lighting.lights.push_back(light);
+      model->lights.push_back(light);
+      st.lighting = model;
       st.front = st.back = m;
       st.shading = mode;
       frame.states.push_back(st);

@@ -283,6 +283,26 @@ TEST(Texturing, NormalMapTiltsTowardsTheTangentAndBitangent) {
   }
 }
 
+// Mirrored in x (scale -1, 1, 1), the square's u runs along -x and v still along +y: a
+// normal tilted towards +v must still face +y.
+TEST(Texturing, NormalMapHandednessFollowsAMirroringTransform) {
+  const float half = (127.0f * 0.5f + 128.0f) / 255.0f, zero = 128 / 255.0f;
+  const float cos30 = (127.0f * std::sqrt(0.75f) + 128.0f) / 255.0f;
+  for (float light_y : {-1.0f, 1.0f}) {
+    Material m;
+    m.ambient = {0, 0, 0};
+    m.diffuse = {1, 1, 1, 1};
+    Scene s = square_scene(m);
+    s.objects[0].world_from_model = scale({-1, 1, 1});
+    DirectionalLight l;
+    l.direction = {0, light_y, 0};
+    s.lights.push_back(l);
+    s.objects[0].maps.normal.texture = constant_texture({zero, half, cos30, 1});
+    const Vec4 p = render(s, float_options()).pixel(32, 32);
+    EXPECT_NEAR(p.x, light_y < 0 ? 0.5f : 0.0f, 2e-3f) << "light travelling " << light_y;
+  }
+}
+
 TEST(Texturing, BumpMapSlopeTiltsTheNormalDownhill) {
   // Heights rising along +u: the surface faces -u, so a light from -x lights it.
   Material m;
