@@ -33,6 +33,7 @@ target_compile_options(softlight PRIVATE -fno-math-errno -fno-trapping-math)
 include(cmake/isa.cmake)
 add_subdirectory(src)
 add_subdirectory(tools)
+add_subdirectory(examples)
 
 if(SOFTLIGHT_BUILD_TESTS)
   enable_testing()

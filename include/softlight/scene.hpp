@@ -12,6 +12,7 @@
 #include "softlight/material.hpp"
 #include "softlight/mesh.hpp"
 #include "softlight/render.hpp"
+#include "softlight/shader.hpp"
 #include "softlight/texture.hpp"
 
 namespace softlight {
@@ -52,6 +53,9 @@ struct Object {
   // Material of back faces when RenderOptions::two_sided is set; `material` otherwise.
   std::optional<Material> back_material;
   MaterialMaps maps;  // both sides
+  // Replaces the lighting equation for this object (softlight/shader.hpp); null: the
+  // equation. Maps, shadows and ambient occlusion do not apply to a hooked object.
+  std::shared_ptr<const SurfaceShader> shader;
   Mat4 world_from_model = Mat4::identity();
 };
 

@@ -112,3 +112,58 @@ EyeLight to_eye_light(const Light& light, const Mat4& eye_from_world) {
 }
 
 }  // namespace softlight
+
+namespace softlight {
+
+void ShaderInput::standard_terms(float* const ambient[3], float* const diffuse[3], float* const specular[3],
+                                 float* alpha) const {
+  if (!model || !material) return;
+  ShadePoints p;
+  p.px = px;
+  p.py = py;
+  p.pz = pz;
+  p.nx = nx;
+  p.ny = ny;
+  p.nz = nz;
+  p.count = count;
+  ShadeTerms t;
+  for (int c = 0; c < 3; ++c) {
+    t.ambient[c] = ambient[c];
+    t.diffuse[c] = diffuse[c];
+    t.specular[c] = specular[c];
+  }
+  std::vector<float> scratch;
+  if (!alpha) {
+    scratch.resize(static_cast<std::size_t>(count));
+    alpha = scratch.data();
+  }
+  t.alpha = alpha;
+  shade(*model, *material, ColorMaterial::kNone, p, t);
+}
+
+void shade_or_hook(const SurfaceShader* shader, const LightingModel& model, const Material& material,
+                   ColorMaterial color_material, const ShadePoints& points, const ShadeTerms& terms) {
+  if (!shader) {
+    shade(model, material, color_material, points, terms);
+    return;
+  }
+  ShaderInput in;
+  in.count = points.count;
+  in.px = points.px;
+  in.py = points.py;
+  in.pz = points.pz;
+  in.nx = points.nx;
+  in.ny = points.ny;
+  in.nz = points.nz;
+  in.material = &material;
+  in.lights = model.lights;
+  in.scene_ambient = model.scene_ambient;
+  in.viewer = model.viewer;
+  in.reflection = model.reflection;
+  in.model = &model;
+  shader->shade(in, ShaderOutput{terms.ambient[0], terms.ambient[1], terms.ambient[2], terms.alpha});
+  for (int c = 0; c < 3; ++c)
+    for (int i = 0; i < points.count; ++i) terms.diffuse[c][i] = terms.specular[c][i] = 0.0f;
+}
+
+}  // namespace softlight

@@ -9,20 +9,9 @@
 #include "softlight/light.hpp"
 #include "softlight/material.hpp"
 #include "softlight/render.hpp"
+#include "softlight/shader.hpp"
 
 namespace softlight {
-
-// A light in eye space, in the form the equation uses (GL's light parameters).
-struct EyeLight {
-  // w == 0: unit direction from the surface towards the light (directional light).
-  // w == 1: position of the light.
-  Vec4 position{0, 0, 1, 0};
-  Vec3 ambient{0, 0, 0}, diffuse{1, 1, 1}, specular{1, 1, 1};
-  Vec3 spot_direction{0, 0, -1};  // unit, eye space
-  float spot_exponent = 0;
-  float spot_cutoff_degrees = 180;  // 180: no cone; a directional light's cone weighs it as a whole
-  float k0 = 1, k1 = 0, k2 = 0;
-};
 
 // Everything the equation needs besides the material and the points.
 struct LightingModel {
@@ -69,6 +58,11 @@ struct ShadeTerms {
 
 void shade(const LightingModel& model, const Material& material, ColorMaterial color_material,
            const ShadePoints& points, const ShadeTerms& terms);
+
+// shade(), or the custom shader when there is one: its colour becomes the ambient term
+// (diffuse and specular 0), so clamping and interpolation treat it as the equation's.
+void shade_or_hook(const SurfaceShader* shader, const LightingModel& model, const Material& material,
+                   ColorMaterial color_material, const ShadePoints& points, const ShadeTerms& terms);
 
 // Convenience for one point (tests, flat shading of a single face): returns the
 // terms as {ambient, diffuse, specular} and alpha.

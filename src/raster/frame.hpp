@@ -123,6 +123,9 @@ struct DrawState {
   // Shadows: null, or one entry per light of `lighting` (null: the light casts none).
   // The LightShadows must outlive the render.
   std::shared_ptr<const std::vector<const LightShadow*>> shadows;
+  // Replaces the lighting equation for this draw (include/softlight/shader.hpp); null
+  // for the equation itself. Must outlive the render.
+  const SurfaceShader* shader = nullptr;
   // glPolygonOffset: window depth += factor * max(|dz/dx|, |dz/dy|) + units * 2^-24 for
   // triangles (shadow maps use the factor as their slope-scaled bias).
   float polygon_offset_factor = 0.0f, polygon_offset_units = 0.0f;

@@ -112,8 +112,9 @@ void light_vertices(const DrawState& s, RenderOutput output, VertexOut* out, int
         for (int c = 0; c < 4; ++c) k.col[c][i] = v.color[c];
       }
       ShadePoints points = points_of(k, n);
-      if (s.shadows) points.visibility = shadow_factors(*s.shadows, k, n);
-      shade(s.lighting_model(), material, side == 0 ? s.color_material : s.back_color(), points, terms_of(k));
+      if (s.shadows && !s.shader) points.visibility = shadow_factors(*s.shadows, k, n);
+      shade_or_hook(s.shader, s.lighting_model(), material, side == 0 ? s.color_material : s.back_color(), points,
+                    terms_of(k));
       for (int i = 0; i < n; ++i) {
         VertexOut& v = out[base + i];
         if (side == 0)
@@ -457,8 +458,9 @@ void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, cons
         for (int c = 0; c < 4; ++c) k.col[c][i] = (v0.color[c] + v1.color[c] + v2.color[c]) * (1.0f / 3.0f);
       }
       ShadePoints points = points_of(k, n);
-      if (s.shadows) points.visibility = shadow_factors(*s.shadows, k, n);
-      shade(s.lighting_model(), material, side == 0 ? s.color_material : s.back_color(), points, terms_of(k));
+      if (s.shadows && !s.shader) points.visibility = shadow_factors(*s.shadows, k, n);
+      shade_or_hook(s.shader, s.lighting_model(), material, side == 0 ? s.color_material : s.back_color(), points,
+                    terms_of(k));
       for (int i = 0; i < n; ++i) {
         FlatColors& f = out[base + i];
         if (side == 0)
@@ -602,6 +604,8 @@ TileState tile_state_of(const DrawState& s) {
   t.lighting = &s.lighting_model();
   t.textures = s.textures.any() ? &s.textures : nullptr;
   t.shadows = s.shadows.get();
+  t.shader = s.shader;
+  if (s.shader) t.textures = nullptr, t.shadows = nullptr;
   t.front = s.front;
   t.back = s.back;
   t.color_material_front = s.color_material;

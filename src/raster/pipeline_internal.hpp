@@ -53,6 +53,7 @@ struct TileState {
   const LightingModel* lighting;
   const DrawTextures* textures;  // null when the draw has no texture on
   const std::vector<const LightShadow*>* shadows;  // null when no light casts shadows
+  const SurfaceShader* shader;                     // DrawState::shader
   Material front, back;
   Vec3 scene_ambient;  // a_scene
   ColorMaterial color_material_front, color_material_back;

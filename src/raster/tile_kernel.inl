@@ -659,8 +659,8 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
     const Material& material = batch_back ? s.back : s.front;
     const ColorMaterial cm = batch_back ? s.color_material_back : s.color_material_front;
     if (s.shadows) pts.visibility = shadow_factors(*s.shadows, k, batch);
-    shade(*s.lighting, material, cm, pts, terms);
-    if (job.ambient_occlusion) occlude_ambient(job, x0, y0, material, cm, batch, ts.batch_pixel, k);
+    shade_or_hook(s.shader, *s.lighting, material, cm, pts, terms);
+    if (job.ambient_occlusion && !s.shader) occlude_ambient(job, x0, y0, material, cm, batch, ts.batch_pixel, k);
     if (s.textures && job.output == RenderOutput::kColor) {
       // Primary colour into amb (and alpha), the colour added after texturing into spe.
       for (int c = 0; c < 3; ++c)

@@ -484,6 +484,7 @@ constexpr DemoEntry kDemos[] = {
     {"energy", energy},
     {"textures", textures_demo},
     {"shadows", shadows_demo},
+    {"custom-shading", custom_shading_demo},
     {"ssao", ssao_demo},
     {"antialiasing", antialiasing_demo},
 };

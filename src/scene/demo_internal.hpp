@@ -12,4 +12,7 @@ DemoScene textures_demo();
 // Shadow maps of each light type (demo_shadows.cpp).
 DemoScene shadows_demo();
 
+// Custom shaders of examples/shaders next to the standard equation (demo_custom.cpp).
+DemoScene custom_shading_demo();
+
 }  // namespace softlight

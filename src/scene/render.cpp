@@ -245,7 +245,8 @@ Image render(const Scene& scene, const RenderOptions& options) {
     s.cull = options.cull;
     s.normalize_normals = options.normalize_normals;
     s.color_material = mesh->colors.empty() ? ColorMaterial::kNone : ColorMaterial::kAmbientAndDiffuse;
-    if (maps) {
+    s.shader = o.shader.get();
+    if (maps && !o.shader) {
       auto bind = [](const TextureMap& m) {
         TextureBinding b;
         b.texture = m.on() ? m.texture.get() : nullptr;
