@@ -20,7 +20,7 @@ enum class Op : std::uint16_t {
   kMatrixMode, kLoadIdentity, kLoadMatrix, kMultMatrix, kPushMatrix, kPopMatrix,
   kTranslate, kRotate, kScale, kFrustum, kOrtho, kViewport, kDepthRange,
   kClearColor, kClearDepth, kClear, kDepthFunc, kDepthMask, kCullFace, kFrontFace,
-  kPolygonMode, kScissor, kPointSize, kLineWidth, kListBase,
+  kPolygonMode, kPolygonOffset, kScissor, kPointSize, kLineWidth, kListBase,
   kBindTexture, kTexImage2D, kTexSubImage2D, kTexParameter, kTexEnv,
 };
 constexpr bool allowed_in_begin_end(Op op) { return op <= Op::kCallLists; }
@@ -87,6 +87,7 @@ void depth_mask(Context& c, bool flag);
 void cull_face(Context& c, GLenum mode);
 void front_face(Context& c, GLenum mode);
 void polygon_mode(Context& c, GLenum face, GLenum mode);
+void polygon_offset(Context& c, float factor, float units);
 void scissor(Context& c, GLint x, GLint y, GLsizei w, GLsizei h);
 void point_size(Context& c, float size);
 void line_width(Context& c, float width);

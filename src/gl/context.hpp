@@ -274,6 +274,10 @@ struct Context {
   GLenum cull_face_mode = GL_BACK;
   GLenum front_face = GL_CCW;
   GLenum polygon_mode[2] = {GL_FILL, GL_FILL};  // front, back
+  // glPolygonOffset and its three enables (table 6.14). Only the fill enable reaches
+  // the engine, which offsets triangles alone (docs/gl-support.md).
+  float polygon_offset_factor = 0, polygon_offset_units = 0;
+  bool polygon_offset_fill = false, polygon_offset_line = false, polygon_offset_point = false;
   bool scissor_test = false;
   int scissor[4] = {0, 0, 0, 0};
   bool depth_test = false;

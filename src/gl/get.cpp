@@ -75,6 +75,9 @@ bool enabled(const Context& c, GLenum cap, bool* known) {
     case GL_DITHER: return c.dither;
     case GL_TEXTURE_1D: return c.texture_1d;
     case GL_TEXTURE_2D: return c.texture_2d;
+    case GL_POLYGON_OFFSET_FILL: return c.polygon_offset_fill;
+    case GL_POLYGON_OFFSET_LINE: return c.polygon_offset_line;
+    case GL_POLYGON_OFFSET_POINT: return c.polygon_offset_point;
     default: *known = false; return false;
   }
 }
@@ -134,6 +137,8 @@ bool query(Context& c, GLenum pname, Values& out) {
     case GL_CULL_FACE_MODE: out.set(Kind::kInt, {double(c.cull_face_mode)}); break;
     case GL_FRONT_FACE: out.set(Kind::kInt, {double(c.front_face)}); break;
     case GL_POLYGON_MODE: out.set(Kind::kInt, {double(c.polygon_mode[0]), double(c.polygon_mode[1])}); break;
+    case GL_POLYGON_OFFSET_FACTOR: out.set(Kind::kFloat, {c.polygon_offset_factor}); break;
+    case GL_POLYGON_OFFSET_UNITS: out.set(Kind::kFloat, {c.polygon_offset_units}); break;
     // Per-fragment operations and the framebuffer
     case GL_SCISSOR_BOX:
       out.set(Kind::kInt, {double(c.scissor[0]), double(c.scissor[1]), double(c.scissor[2]), double(c.scissor[3])});

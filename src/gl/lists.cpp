@@ -232,6 +232,7 @@ void execute(Context& c, const DisplayList& list) {
       case Op::kCullFace: cull_face(c, a[0]); break;
       case Op::kFrontFace: front_face(c, a[0]); break;
       case Op::kPolygonMode: polygon_mode(c, a[0], a[1]); break;
+      case Op::kPolygonOffset: polygon_offset(c, f(0), f(1)); break;
       case Op::kScissor: scissor(c, i32(0), i32(1), i32(2), i32(3)); break;
       case Op::kPointSize: point_size(c, f(0)); break;
       case Op::kLineWidth: line_width(c, f(0)); break;

@@ -154,6 +154,13 @@ DrawState Context::make_draw_state() const {
   s.line_width = std::clamp(line_width, 1.0f, kMaxLineWidth);
   s.scissor_test = scissor_test;
   s.scissor = {scissor[0], scissor[1], scissor[2], scissor[3]};
+  // The engine offsets triangles only, and the front end makes triangles of filled
+  // polygons alone, so the fill enable decides for every triangle of the draw; the
+  // edges and vertices of GL_LINE and GL_POINT polygons are not offset.
+  if (polygon_offset_fill) {
+    s.polygon_offset_factor = polygon_offset_factor;
+    s.polygon_offset_units = polygon_offset_units;
+  }
   return s;
 }
 
@@ -196,6 +203,9 @@ void enable(Context& c, GLenum cap, bool on) {
     case GL_TEXTURE_2D: c.texture_2d = on; break;
     case GL_TEXTURE_1D: c.texture_1d = on; return;
     case GL_DITHER: c.dither = on; return;
+    case GL_POLYGON_OFFSET_FILL: c.polygon_offset_fill = on; break;
+    case GL_POLYGON_OFFSET_LINE: c.polygon_offset_line = on; return;
+    case GL_POLYGON_OFFSET_POINT: c.polygon_offset_point = on; return;
     case GL_COLOR_MATERIAL:
       c.color_material = on;
       // GL 2.1 section 2.14.3: while enabled, the material tracks the current colour,
@@ -359,6 +369,14 @@ void polygon_mode(Context& c, GLenum face, GLenum mode) {
   if (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL) return c.set_error(GL_INVALID_ENUM);
   if (face != GL_BACK) c.polygon_mode[0] = mode;
   if (face != GL_FRONT) c.polygon_mode[1] = mode;
+}
+
+// GL 2.1 section 3.5.5: any factor and units are accepted (no error but between
+// glBegin and glEnd); the engine ignores an offset that comes out non-finite.
+void polygon_offset(Context& c, float factor, float units) {
+  c.polygon_offset_factor = factor;
+  c.polygon_offset_units = units;
+  c.state_changed();
 }
 
 void scissor(Context& c, GLint x, GLint y, GLsizei w, GLsizei h) {
@@ -535,6 +553,10 @@ void glFrontFace(Context& c, GLenum mode) {
 void glPolygonMode(Context& c, GLenum face, GLenum mode) {
   SL_RECORD(Op::kPolygonMode, W(face), W(mode));
   polygon_mode(c, face, mode);
+}
+void glPolygonOffset(Context& c, GLfloat factor, GLfloat units) {
+  SL_RECORD(Op::kPolygonOffset, W(factor), W(units));
+  polygon_offset(c, factor, units);
 }
 void glScissor(Context& c, GLint x, GLint y, GLsizei w, GLsizei h) {
   SL_RECORD(Op::kScissor, W(static_cast<std::uint32_t>(x)), W(static_cast<std::uint32_t>(y)),

@@ -6,6 +6,7 @@ softlight_test(gl_test gl
   conformance_test.cpp
   lists_test.cpp
   osmesa_test.cpp
+  polygon_offset_test.cpp
   render_test.cpp
   retained_lists_test.cpp
   texture_test.cpp)
