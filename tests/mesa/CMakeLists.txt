@@ -67,6 +67,7 @@ set(mesa_programs
   texture_checker_nearest
   texture_sphere_mipmap
   texture_decal_matrix
+  polygon_offset
 )
 
 add_executable(mesa_compare mesa_compare.cpp)
