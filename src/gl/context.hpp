@@ -158,6 +158,10 @@ struct TextureStore {
   std::unordered_map<GLuint, std::shared_ptr<TextureObject>> objects;
   // Names glGenTextures returned that are not yet objects (not yet bound).
   std::unordered_set<GLuint> reserved;
+  // Where glGenTextures starts looking for an unused name: one past the last name it
+  // returned, so that generating k names one call at a time costs O(k), not O(k^2).
+  // Names below it freed by glDeleteTextures are found again once the search wraps.
+  GLuint next_name = 1;
   // Bumped by every change to a texture object, so that contexts sharing the objects
   // take a new draw-state snapshot when one they may sample changes.
   std::atomic<std::uint64_t> generation{0};

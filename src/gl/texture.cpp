@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "gl/api.hpp"
 #include "gl/commands.hpp"
@@ -609,12 +610,25 @@ void glGenTextures(Context& c, GLsizei n, GLuint* textures) {
   if (n == 0 || !textures) return;
   std::lock_guard<std::mutex> lock(c.list_store->mutex);
   TextureStore& store = c.list_store->textures;
-  GLuint next = 1;
+  // Any unused name will do (section 3.8.12). The search starts past the last name
+  // given and wraps from 2^32 - 1 to 1 (0 is never a name), so each name in use is
+  // stepped over about once per lap instead of once per call.
+  auto in_use = [&](GLuint name) {
+    return store.objects.count(name) != 0 || store.reserved.count(name) != 0;
+  };
+  auto after = [](GLuint name) { return name == std::numeric_limits<GLuint>::max() ? 1u : name + 1; };
   for (GLsizei i = 0; i < n; ++i) {
-    while (next != 0 && (store.objects.count(next) || store.reserved.count(next))) ++next;
-    if (next == 0) return c.set_error(GL_OUT_OF_MEMORY);  // every name is in use
-    store.reserved.insert(next);
-    textures[i] = next++;
+    GLuint name = store.next_name;
+    while (in_use(name)) {
+      name = after(name);
+      if (name == store.next_name) {  // a full lap: every name is in use
+        for (GLsizei k = 0; k < i; ++k) store.reserved.erase(textures[k]);
+        return c.set_error(GL_OUT_OF_MEMORY);
+      }
+    }
+    store.reserved.insert(name);
+    textures[i] = name;
+    store.next_name = after(name);
   }
 }
 

@@ -3,10 +3,12 @@
 // of the reference pages with no state changed by a failing call, the unpack state,
 // internal formats, completeness, the texture environment and matrix, display lists
 // and shared objects, checked on rendered pixels.
+#include <algorithm>
 #include <climits>
 #include <cstring>
 #include <functional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "gl/gl_fixture.hpp"
@@ -633,6 +635,75 @@ TEST_F(TextureFixture, RetainedListGeometryTakesTheCurrentTexCoord) {
   EXPECT_EQ(gl.rgba(4, 4), kWhite);
   glCallList(list + 1);
   EXPECT_EQ(quadrants(), (std::array<Rgba, 4>{kRed, kGreen, kBlue, kWhite}));
+}
+
+TEST_F(TextureFixture, ManySingleNameGenerationsGiveDistinctUnusedNames) {
+  // One name per call, as programs that create textures one by one do: every name is
+  // nonzero, none repeats while still in use, and none is yet a texture.
+  constexpr int kCount = 20000;
+  std::unordered_set<GLuint> seen;
+  for (int i = 0; i < kCount; ++i) {
+    GLuint name = 0;
+    glGenTextures(1, &name);
+    ASSERT_NE(name, 0u);
+    ASSERT_TRUE(seen.insert(name).second) << "name " << name << " returned twice";
+  }
+  EXPECT_EQ(glGetError(), GL_NO_ERROR);
+  for (GLuint name : {1u, 777u, 20000u}) {
+    if (seen.count(name)) EXPECT_EQ(glIsTexture(name), GL_FALSE);
+  }
+}
+
+TEST_F(TextureFixture, GeneratedNamesSkipNamesInUseAndReuseOnlyDeletedOnes) {
+  GLuint first[4] = {0, 0, 0, 0};
+  glGenTextures(4, first);
+  // Names bound without glGenTextures are in use too, ahead of the names given so far.
+  std::unordered_set<GLuint> in_use(first, first + 4);
+  const GLuint max_first = *std::max_element(first, first + 4);
+  for (GLuint k = 1; k <= 3; ++k) {
+    glBindTexture(GL_TEXTURE_2D, max_first + k);
+    in_use.insert(max_first + k);
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+  std::vector<GLuint> more(50);
+  glGenTextures(static_cast<GLsizei>(more.size()), more.data());
+  for (GLuint m : more) {
+    EXPECT_NE(m, 0u);
+    EXPECT_TRUE(in_use.insert(m).second) << "name " << m << " is in use";
+  }
+  // Delete every other name: the rest stay in use (reserved or textures), and later
+  // names never repeat them; a deleted name may come back, as a new, unbound name.
+  std::vector<GLuint> deleted;
+  for (std::size_t i = 0; i < more.size(); i += 2) deleted.push_back(more[i]);
+  glDeleteTextures(static_cast<GLsizei>(deleted.size()), deleted.data());
+  for (GLuint d : deleted) in_use.erase(d);
+  for (int i = 0; i < 100; ++i) {
+    GLuint name = 0;
+    glGenTextures(1, &name);
+    EXPECT_NE(name, 0u);
+    EXPECT_TRUE(in_use.insert(name).second) << "name " << name << " is in use";
+    EXPECT_EQ(glIsTexture(name), GL_FALSE);
+  }
+  EXPECT_EQ(glGetError(), GL_NO_ERROR);
+}
+
+TEST_F(TextureFixture, NamesAreUniqueAcrossSharingContexts) {
+  OSMesaContext other = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, gl.ctx);
+  ASSERT_NE(other, nullptr);
+  std::vector<GLubyte> buffer(16 * 16 * 4, 0);
+  std::unordered_set<GLuint> seen;
+  for (int round = 0; round < 10; ++round) {
+    const bool on_other = round % 2 == 1;
+    if (on_other) ASSERT_TRUE(OSMesaMakeCurrent(other, buffer.data(), GL_UNSIGNED_BYTE, 16, 16));
+    else ASSERT_TRUE(gl.make_current());
+    for (int i = 0; i < 10; ++i) {
+      GLuint name = 0;
+      glGenTextures(1, &name);
+      EXPECT_TRUE(seen.insert(name).second) << "name " << name << " returned twice";
+    }
+  }
+  ASSERT_TRUE(gl.make_current());
+  OSMesaDestroyContext(other);
 }
 
 TEST(TextureSharing, SharedContextsSeeOneAnothersTextures) {
