@@ -1,5 +1,7 @@
 #include "core/thread_pool.hpp"
 
+#include <algorithm>
+
 namespace softlight {
 
 ThreadPool::ThreadPool(int threads) {
@@ -73,6 +75,18 @@ void ThreadPool::parallel_for(int count, const std::function<void(int, int)>& fn
     error = error_;
   }
   if (error) std::rethrow_exception(error);
+}
+
+void for_rows(int height, ThreadPool* pool, const std::function<void(int, int)>& rows) {
+  if (height <= 0) return;
+  const int bands = (height + kRowsPerBand - 1) / kRowsPerBand;
+  auto band = [&](int index, int) {
+    rows(index * kRowsPerBand, std::min(height, (index + 1) * kRowsPerBand));
+  };
+  if (pool)
+    pool->parallel_for(bands, band);
+  else
+    for (int i = 0; i < bands; ++i) band(i, 0);
 }
 
 }  // namespace softlight

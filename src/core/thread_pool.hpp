@@ -44,4 +44,14 @@ class ThreadPool {
   std::exception_ptr error_;
 };
 
+// Rows per band of for_rows: enough to amortize handing out indices, few enough that
+// a frame of a few hundred rows still spreads over every thread.
+constexpr int kRowsPerBand = 8;
+
+// Calls rows(y0, y1) for consecutive bands [y0, y1) of kRowsPerBand rows (the last
+// may be shorter) covering [0, height), on `pool`'s threads, or in order on this one
+// when `pool` is null. Bands are the unit of work, so a pass that writes only rows
+// y0..y1 - 1 gives the same result for any thread count.
+void for_rows(int height, ThreadPool* pool, const std::function<void(int, int)>& rows);
+
 }  // namespace softlight

@@ -14,9 +14,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Rows per parallel work item: enough to amortize handing out indices.
-constexpr int kRowsPerJob = 8;
-
 // Lowest elevation of a hemisphere sample: sin(elevation) >= 0.1, so no sample lies in
 // the tangent plane, where depth quantization would let the surface occlude itself.
 constexpr float kMinSampleCosine = 0.1f;
@@ -89,15 +86,6 @@ void tangent_frame(Vec3 n, Vec3& t, Vec3& b) {
   const Vec3 a = std::fabs(n.x) < 0.9f ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
   t = normalize(cross(a, n));
   b = cross(n, t);
-}
-
-void for_rows(int height, ThreadPool* pool, const std::function<void(int, int)>& rows) {
-  const int jobs = (height + kRowsPerJob - 1) / kRowsPerJob;
-  auto job = [&](int index, int) { rows(index * kRowsPerJob, std::min(height, (index + 1) * kRowsPerJob)); };
-  if (pool)
-    pool->parallel_for(jobs, job);
-  else
-    for (int i = 0; i < jobs; ++i) job(i, 0);
 }
 
 }  // namespace

@@ -11,17 +11,6 @@ namespace softlight {
 
 namespace {
 
-constexpr int kRowsPerJob = 8;
-
-void for_rows(int height, ThreadPool* pool, const std::function<void(int, int)>& rows) {
-  const int jobs = (height + kRowsPerJob - 1) / kRowsPerJob;
-  auto job = [&](int index, int) { rows(index * kRowsPerJob, std::min(height, (index + 1) * kRowsPerJob)); };
-  if (pool)
-    pool->parallel_for(jobs, job);
-  else
-    for (int i = 0; i < jobs; ++i) job(i, 0);
-}
-
 // Cell index (column, row) of each sample on an n x n grid of the pixel (n the sample
 // count), for the n-rooks patterns, or on a cols x rows grid for the ordered ones.
 Vec2 cell_centre(int column, int row, int columns, int rows) {

@@ -78,6 +78,25 @@ TEST_P(ThreadPoolTest, SingleIndexExceptionIsRethrown) {
                std::runtime_error);
 }
 
+TEST_P(ThreadPoolTest, ForRowsCoversEveryRowOnceInBands) {
+  ThreadPool pool(GetParam());
+  for (int height : {0, 1, 7, 8, 9, 64, 1081}) {
+    for (ThreadPool* p : {&pool, static_cast<ThreadPool*>(nullptr)}) {
+      SCOPED_TRACE(::testing::Message() << "height " << height << (p ? " pool" : " no pool"));
+      std::vector<std::atomic<int>> visits(static_cast<std::size_t>(height) + 1);
+      std::atomic<int> bad_band{0};
+      for_rows(height, p, [&](int y0, int y1) {
+        // Bands start on multiples of kRowsPerBand and are full except the last.
+        if (y0 % kRowsPerBand != 0 || !(y1 > y0) || (y1 - y0 != kRowsPerBand && y1 != height)) ++bad_band;
+        for (int y = y0; y < y1; ++y) ++visits[static_cast<std::size_t>(y)];
+      });
+      EXPECT_EQ(bad_band.load(), 0);
+      for (int y = 0; y < height; ++y) ASSERT_EQ(visits[static_cast<std::size_t>(y)].load(), 1) << y;
+      EXPECT_EQ(visits[static_cast<std::size_t>(height)].load(), 0);  // nothing past the end
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Threads, ThreadPoolTest, ::testing::Values(1, 2, 8),
                          [](const ::testing::TestParamInfo<int>& info) {
                            return std::to_string(info.param) + "Threads";
