@@ -74,13 +74,24 @@ struct CommonFlags {
         ->check(CLI::IsMember({"box", "tent"}));
     app->add_option("--ssao", ssao, "screen-space ambient occlusion: on or off")
         ->check(CLI::IsMember({"on", "off"}));
-    app->add_option("--ssao-radius", ssao_radius, "SSAO radius in eye-space units (> 0)")
-        ->check(CLI::PositiveNumber);
+    // CLI::PositiveNumber and CLI::Range let "nan" through (every comparison with NaN is
+    // false), so these bounds are written so that NaN fails them.
+    auto finite_in = [](double lo, double hi, const std::string& range) {
+      return CLI::Validator(
+          [lo, hi, range](std::string& text) {
+            double v = 0;
+            if (CLI::detail::lexical_cast(text, v) && v >= lo && v <= hi) return std::string();
+            return "Value " + text + " is not a number " + range;
+          },
+          "FLOAT " + range);
+    };
+    app->add_option("--ssao-radius", ssao_radius, "SSAO radius in eye-space units (>= 1e-6, finite)")
+        ->check(finite_in(kMinSsaoRadius, std::numeric_limits<float>::max(), ">= 1e-6 and finite"));
     app->add_option("--ssao-samples", ssao_samples, "SSAO hemisphere samples per pixel (1..256)")
         ->check(CLI::Range(1, kMaxSsaoSamples));
     app->add_option("--ssao-strength", ssao_strength,
                     "SSAO strength: factor = 1 - strength * occluded fraction (0..16)")
-        ->check(CLI::Range(0.0f, kMaxSsaoStrength));
+        ->check(finite_in(0.0, kMaxSsaoStrength, "in [0 - 16]"));
     app->add_option("--ssao-blur", ssao_blur, "SSAO edge-preserving blur: on or off")
         ->check(CLI::IsMember({"on", "off"}));
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core/thread_pool.hpp"
@@ -91,8 +92,11 @@ void tangent_frame(Vec3 n, Vec3& t, Vec3& b) {
 }  // namespace
 
 void validate_ssao(const SsaoOptions& o) {
-  if (!(o.radius > 0.0f) || !std::isfinite(o.radius))
-    throw InputError("ssao radius must be a positive finite number (got " + std::to_string(o.radius) + ")");
+  if (!(o.radius >= kMinSsaoRadius) || !std::isfinite(o.radius)) {
+    char got[32];
+    std::snprintf(got, sizeof got, "%g", static_cast<double>(o.radius));
+    throw InputError("ssao radius must be a finite number >= 1e-6 (got " + std::string(got) + ")");
+  }
   if (o.samples < 1 || o.samples > kMaxSsaoSamples)
     throw InputError("ssao samples must be between 1 and " + std::to_string(kMaxSsaoSamples) + " (got " +
                      std::to_string(o.samples) + ")");
@@ -241,9 +245,11 @@ void compute_ssao(const SsaoBuffers& in, const SsaoOptions& options, float* fact
             weight += w;
           }
         }
-        // The centre has weight 1, so weight > 0; for a constant field sum == weight
-        // exactly (each term is w * 1 in the same order), so a plane stays at 1.
-        factors[i] = std::clamp(sum / weight, 0.0f, 1.0f);
+        // The centre has weight 1 for any radius validate_ssao accepts; the test keeps
+        // a NaN from ever reaching the image should that change. For a constant field
+        // sum == weight exactly (each term is w * 1 in the same order), so a plane
+        // stays at 1.
+        factors[i] = weight > 0.0f ? std::clamp(sum / weight, 0.0f, 1.0f) : occlusion[i];
       }
   });
 }

@@ -13,8 +13,8 @@ namespace softlight {
 
 class ThreadPool;
 
-// Throws InputError unless radius is finite and > 0, samples is 1..kMaxSsaoSamples and
-// strength is in 0..kMaxSsaoStrength.
+// Throws InputError unless radius is finite and >= kMinSsaoRadius, samples is
+// 1..kMaxSsaoSamples and strength is in 0..kMaxSsaoStrength.
 void validate_ssao(const SsaoOptions& options);
 
 // The buffers SSAO reads, all width * height, row 0 at the top of the picture.

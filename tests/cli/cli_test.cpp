@@ -330,6 +330,15 @@ TEST(Cli, AmbientOcclusionAovAndSsaoFlags) {
   Result bad = run("render " + data("spheres.json") + " -o " + out.string() + " --ssao-samples 300");
   EXPECT_EQ(bad.status, 2) << bad.output;
   EXPECT_NE(bad.output.find("--ssao-samples"), std::string::npos) << bad.output;
+  // NaN passes CLI11's PositiveNumber and Range checks (all its comparisons are false)
+  // and was then ignored; a radius below kMinSsaoRadius reached the renderer.
+  for (const char* flag :
+       {"--ssao-radius nan", "--ssao-radius inf", "--ssao-radius -inf", "--ssao-radius 1e-45",
+        "--ssao-radius 0", "--ssao-strength nan", "--ssao-strength inf"}) {
+    Result r2 = run("render " + data("spheres.json") + " -o " + out.string() + " --ssao on " + flag);
+    EXPECT_EQ(r2.status, 2) << flag << ": " << r2.output;
+    EXPECT_NE(r2.output.find(std::string(flag).substr(0, 13)), std::string::npos) << r2.output;
+  }
 }
 
 TEST(Cli, SamplesFlagTakes1_4_8Or16) {

@@ -275,6 +275,41 @@ TEST(Ssao, ComputeIsTheSameWithAndWithoutAPool) {
   EXPECT_EQ(single[24 * 64 + 30], 1.0f);  // on the near side
 }
 
+// A radius so small that 0.1 radius (the blur's plane tolerance) and 0.02 radius (the
+// bias) round to 0 in float made the blur divide 0 by 0, and NaN factors reached the
+// image. Such radii are refused; the smallest accepted one keeps every factor finite.
+TEST(Ssao, TinyRadiiAreRefusedAndTheSmallestAcceptedOneStaysFinite) {
+  for (float r : {1e-45f, 1e-30f, 1e-7f, std::nextafter(kMinSsaoRadius, 0.0f)}) {
+    SsaoOptions bad;
+    bad.radius = r;
+    EXPECT_THROW(validate_ssao(bad), InputError) << r;
+  }
+  SsaoBuffers b;
+  b.width = 16;
+  b.height = 12;
+  b.clip_from_eye = perspective(60, 16.0f / 12, 0.1f, 100);
+  const std::size_t n = 16 * 12;
+  std::vector<float> depth(n), rgba(n * 4, 0.0f);
+  for (int y = 0; y < 12; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const std::size_t i = y * 16 + x;
+      depth[i] = x < 8 ? 0.98f : 0.99f;
+      rgba[i * 4 + 0] = rgba[i * 4 + 1] = 0.5f;  // normal (0, 0, 1) encoded
+      rgba[i * 4 + 2] = rgba[i * 4 + 3] = 1.0f;
+    }
+  ssao_buffers_from_normal_pass(depth.data(), rgba.data(), 16, 12, b.clip_from_eye, b);
+  for (bool blur : {false, true}) {
+    SsaoOptions so;
+    so.radius = kMinSsaoRadius;
+    so.blur = blur;
+    std::vector<float> factors(n, -1.0f);
+    compute_ssao(b, so, factors.data(), nullptr);
+    for (std::size_t i = 0; i < n; ++i) {
+      ASSERT_TRUE(factors[i] >= 0.0f && factors[i] <= 1.0f) << i << ": " << factors[i] << " blur " << blur;
+    }
+  }
+}
+
 TEST(Ssao, SettingsAreValidated) {
   SsaoOptions ok;
   EXPECT_NO_THROW(validate_ssao(ok));
