@@ -18,7 +18,9 @@ class ThreadPool;
 void validate_samples(int samples);
 
 // Sample offsets from the pixel centre in pixels, x right and y down, each in
-// (-0.5, 0.5); one sample is the centre itself.
+// (-0.5, 0.5). With samples == 1 the one sample is the centre itself; with 4, 8 or 16
+// none is (each lies at the centre of a cell of an even grid), and the offsets average
+// to the centre in x and in y.
 std::vector<Vec2> sample_offsets(int samples, SamplePattern pattern);
 
 // clip_from_eye premultiplied by the NDC translation that makes pixel centres of a

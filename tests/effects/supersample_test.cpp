@@ -160,6 +160,8 @@ TEST(Supersample, PatternPositions) {
         mx += p.x;
         my += p.y;
       }
+      // No sample of an even grid is the centre itself; only samples == 1 is.
+      EXPECT_FALSE(contains(v, {0.0f, 0.0f})) << n;
       EXPECT_NEAR(mx, 0, 1e-6) << n;  // centred on the pixel
       EXPECT_NEAR(my, 0, 1e-6) << n;
       if (pattern == SamplePattern::kRotatedGrid) {  // n-rooks: one sample per row and column
