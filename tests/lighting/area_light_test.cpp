@@ -147,8 +147,27 @@ TEST(AreaLight, SamplePositionsDependOnlyOnTheLightAndSeed) {
   int moved = 0;
   for (std::size_t i = 0; i < first.size(); ++i) moved += first[i].position == other[i].position ? 0 : 1;
   EXPECT_EQ(moved, static_cast<int>(first.size()));
-  // The hash itself: fixed values, so positions are the same on every machine.
-  EXPECT_EQ(hash_uniform(1, 0, 0), hash_uniform(1, 0, 0));
+  // The hash itself, and one position, against fixed values: the point is that sample
+  // positions (and so images with area lights or VPLs) are the same on every machine,
+  // compiler and thread count, which comparing two calls in one run cannot show. The
+  // values were computed with 64-bit integers straight from hash_uniform's definition
+  // (splitmix64 of (seed << 32 | stream) * 0x9E3779B97F4A7C15 ^ index; the top 24 bits
+  // k give k / 2^24, exact in float), in Python, not by this code.
+  EXPECT_EQ(hash_uniform(1, 0, 0), 4589884 * 0x1p-24f);   // 0.27357840...
+  EXPECT_EQ(hash_uniform(1, 0, 1), 1491945 * 0x1p-24f);   // 0.08892685...
+  EXPECT_EQ(hash_uniform(1, 1, 0), 15204225 * 0x1p-24f);  // 0.90624243...
+  // Rectangle centre (1, 2, 3), half edges (2, 0, 0) and (0, 0, 1), 4 x 3 samples, seed
+  // 42: sample (i, j) = (1, 1) has index 5, a = (1 + k0 / 2^24) / 4 and
+  // b = (1 + k1 / 2^24) / 3 with k0 = 6037602 (stream 0) and k1 = 9880151 (stream 1), so
+  // position = centre + (2a - 1) half_u + (2b - 1) half_v = (0.3598691, 2, 3.0592686).
+  AreaLight rect = AreaLight::rectangle({1, 2, 3}, {2, 0, 0}, {0, 0, 1});
+  rect.samples_u = 4;
+  rect.samples_v = 3;
+  rect.seed = 42;
+  const SpotLight fixed = sample_area_light(rect).at(5);
+  EXPECT_NEAR(fixed.position.x, 0.3598691f, 1e-6f);
+  EXPECT_EQ(fixed.position.y, 2.0f);
+  EXPECT_NEAR(fixed.position.z, 3.0592686f, 1e-6f);
   EXPECT_NE(hash_uniform(1, 0, 0), hash_uniform(1, 0, 1));
   EXPECT_NE(hash_uniform(1, 0, 0), hash_uniform(1, 1, 0));
   EXPECT_NE(hash_uniform(1, 0, 0), hash_uniform(2, 0, 0));
