@@ -52,8 +52,12 @@ Model load_model(const std::string& path, const MeshLimits& limits = {});
 
 // Loads the texture files a part names into maps (docs/textures.md): colour maps
 // (diffuse, specular, emission) in `color_space` (kSrgb for an sRGB output), data maps
-// (alpha, normal, bump) as stored. Throws load_texture's InputError naming the file.
-MaterialMaps load_part_maps(const MeshPart& part, ColorSpace color_space);
+// (alpha, normal, bump) as stored. Files are loaded through `textures`: pass one cache
+// for all the parts of a model (or scene) so a file named by several materials is
+// loaded once and their texture memory is budgeted together; null uses a cache of this
+// part's maps alone. Throws InputError naming the file (unreadable, or over the
+// cache's memory budget).
+MaterialMaps load_part_maps(const MeshPart& part, ColorSpace color_space, TextureCache* textures = nullptr);
 
 // The extensions load_model accepts, lower case, with the dot.
 std::vector<std::string> model_extensions();

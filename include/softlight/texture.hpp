@@ -16,7 +16,10 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "softlight/image.hpp"
@@ -137,6 +140,32 @@ Texture load_texture(const std::string& path, ColorSpace color_space);
 // The same from bytes in memory; `name` is the file named in errors.
 Texture decode_texture(const std::uint8_t* data, std::size_t size, const std::string& name,
                        ColorSpace color_space);
+
+// The textures of one scene or model, shared by every material and map that names the
+// same file, within a running memory budget.
+//
+// A file is loaded once per colour space: the key is std::filesystem::weakly_canonical
+// of the path (so "a.png", "./a.png" and "maps/../a.png" are one texture) and the colour
+// space. Before a newly loaded texture is kept, the memory_bytes() of all the distinct
+// textures this cache holds plus the new one is checked with check_memory_available
+// (the smallest of free memory, the address-space limit and SOFTLIGHT_MEMORY_LIMIT, see
+// src/core/memory.hpp); over budget, load() throws InputError naming the file and keeps
+// nothing. As textures already loaded are no longer free, under a free-memory bound the
+// textures of one scene get at most about half of what was free, leaving the rest to
+// the render. Not thread-safe: one cache per reader.
+class TextureCache {
+ public:
+  // The texture in `path` as load_texture(path, color_space) gives it, loaded the first
+  // time it is asked for. Throws load_texture's InputError, or InputError over budget.
+  std::shared_ptr<const Texture> load(const std::string& path, ColorSpace color_space);
+  // Distinct textures loaded, and the sum of their memory_bytes().
+  std::size_t size() const { return textures_.size(); }
+  std::uint64_t memory_bytes() const { return bytes_; }
+
+ private:
+  std::map<std::pair<std::string, ColorSpace>, std::shared_ptr<const Texture>> textures_;
+  std::uint64_t bytes_ = 0;
+};
 
 // Wrap modes (GL_TEXTURE_WRAP_S / _T), applied to texel indices as GL 4.6 section
 // 8.14.2 states them (the same results as GL 2.1 away from exact texel edges):

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/memory.hpp"
 #include "softlight/error.hpp"
 #include "softlight/png.hpp"
 #include "softlight/texture.hpp"
@@ -419,6 +420,28 @@ Texture load_texture(const std::string& path, ColorSpace color_space) {
                                        : "the file shrank while it was read");
   }
   return decode_texture(data.data(), data.size(), path, color_space);
+}
+
+std::shared_ptr<const Texture> TextureCache::load(const std::string& path, ColorSpace color_space) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  // weakly_canonical fails only where the path's existing part cannot be inspected;
+  // load_texture then reports the problem, and the lexical form is a good enough key.
+  fs::path key = fs::weakly_canonical(path, error);
+  if (error || key.empty()) key = fs::path(path).lexically_normal();
+  const auto it = textures_.find({key.string(), color_space});
+  if (it != textures_.end()) return it->second;
+  auto texture = std::make_shared<const Texture>(load_texture(path, color_space));
+  const std::uint64_t total = bytes_ + texture->memory_bytes();
+  try {
+    check_memory_available(total,
+                           "texture memory (" + std::to_string(textures_.size() + 1) + " distinct textures)");
+  } catch (const LimitError& e) {
+    fail(path, std::string("texture is over the memory budget: ") + e.what());
+  }
+  bytes_ = total;
+  textures_.emplace(std::make_pair(key.string(), color_space), texture);
+  return texture;
 }
 
 }  // namespace softlight

@@ -108,10 +108,12 @@ Model load_model(const std::string& path, const MeshLimits& limits) {
 
 namespace softlight {
 
-MaterialMaps load_part_maps(const MeshPart& part, ColorSpace color_space) {
+MaterialMaps load_part_maps(const MeshPart& part, ColorSpace color_space, TextureCache* textures) {
+  TextureCache own;  // shares a file named by two maps of this part when no cache is given
+  TextureCache& cache = textures ? *textures : own;
   MaterialMaps maps;
-  auto load = [](const std::string& path, ColorSpace space, TextureMap& map) {
-    if (!path.empty()) map.texture = std::make_shared<const Texture>(load_texture(path, space));
+  auto load = [&cache](const std::string& path, ColorSpace space, TextureMap& map) {
+    if (!path.empty()) map.texture = cache.load(path, space);
   };
   load(part.diffuse_map, color_space, maps.diffuse);
   load(part.specular_map, color_space, maps.specular);

@@ -813,23 +813,19 @@ class Reader {
     return e;
   }
 
-  // A texture file named by `v`, relative to the scene's folder; loaded once per file
-  // and colour space.
+  // A texture file named by `v`, relative to the scene's folder; loaded through the
+  // scene's one cache, so each file is loaded once per colour space (MTL maps of the
+  // scene's meshes included) and the sum of their sizes is budgeted.
   std::shared_ptr<const Texture> texture(const Node& v, std::string_view key, ColorSpace space) {
     const std::string_view path = string(v, key);
     if (path.empty()) fail(v, quote(key) + " must not be empty");
     std::filesystem::path resolved(path);
     if (resolved.is_relative() && !base_dir_.empty()) resolved = std::filesystem::path(base_dir_) / resolved;
-    const std::string cache_key = resolved.string() + (space == ColorSpace::kSrgb ? "\nsrgb" : "\nlinear");
-    if (const auto it = textures_.find(cache_key); it != textures_.end()) return it->second;
-    std::shared_ptr<const Texture> t;
     try {
-      t = std::make_shared<const Texture>(load_texture(resolved.string(), space));
+      return textures_.load(resolved.string(), space);
     } catch (const Error& e) {
       fail(v, "cannot load texture " + quote(path) + ": " + e.what());
     }
-    textures_.emplace(cache_key, t);
-    return t;
   }
 
   // A name from "materials" or an inline material object.
@@ -934,7 +930,7 @@ class Reader {
       apply_normals(p.mesh, normals);
       MaterialMaps maps;
       try {
-        maps = load_part_maps(p, color_maps_);
+        maps = load_part_maps(p, color_maps_, &textures_);
       } catch (const InputError& e) {
         fail(v, "cannot load a texture of mesh " + quote(path) + ": " + (e.file().empty() ? "" : e.file() + ": ") +
                     e.what());
@@ -1151,7 +1147,7 @@ class Reader {
   std::string base_dir_;
   std::optional<Gamma> gamma_override_;
   ColorSpace color_maps_ = ColorSpace::kLinear;
-  std::map<std::string, std::shared_ptr<const Texture>> textures_;
+  TextureCache textures_;  // every texture of the scene, shared and budgeted
   Document doc_;
   std::unordered_map<std::string, MaterialEntry> materials_;
   std::vector<std::string_view> material_names_;  // in file order, for suggestions

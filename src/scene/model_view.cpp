@@ -56,11 +56,12 @@ Scene scene_for_model(const Model& model, float aspect, ColorSpace color_maps) {
   rim.color.specular = {0.3f, 0.3f, 0.3f};
   s.lights = {key, fill, rim};
 
+  TextureCache textures;  // one per model: materials naming one file share its texture
   for (const MeshPart& part : model.parts) {
     Object o;
     o.mesh = std::make_shared<const Mesh>(part.mesh);
     o.material = part.material;
-    o.maps = load_part_maps(part, color_maps);
+    o.maps = load_part_maps(part, color_maps, &textures);
     s.objects.push_back(std::move(o));
   }
   return s;

@@ -2,11 +2,14 @@
 // colour spaces by output gamma, errors with the position of the offending value.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "softlight/error.hpp"
 #include "softlight/mesh_io.hpp"
+#include "softlight/model_view.hpp"
 #include "softlight/png.hpp"
 #include "softlight/scene_file.hpp"
 
@@ -31,6 +34,34 @@ void write_grey_png(const fs::path& path, std::uint8_t v) {
 }
 
 void spit(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+// A side x side grey PNG of value v: 256 x 256 is about 1.4 MB of texels with mips.
+void write_grey_png(const fs::path& path, std::uint8_t v, int side) {
+  Image im(side, side, PixelFormat::kRgba8);
+  for (int y = 0; y < side; ++y)
+    for (int x = 0; x < side; ++x) im.set_pixel(x, y, {v / 255.0f, v / 255.0f, v / 255.0f, 1});
+  write_png(im, path.string());
+}
+
+// Sets SOFTLIGHT_MEMORY_LIMIT (see src/core/memory.hpp) for one scope.
+class MemoryLimit {
+ public:
+  explicit MemoryLimit(std::uint64_t bytes) {
+    if (const char* old = std::getenv("SOFTLIGHT_MEMORY_LIMIT")) old_ = old;
+    setenv("SOFTLIGHT_MEMORY_LIMIT", std::to_string(bytes).c_str(), 1);
+  }
+  ~MemoryLimit() {
+    if (old_)
+      setenv("SOFTLIGHT_MEMORY_LIMIT", old_->c_str(), 1);
+    else
+      unsetenv("SOFTLIGHT_MEMORY_LIMIT");
+  }
+  MemoryLimit(const MemoryLimit&) = delete;
+  MemoryLimit& operator=(const MemoryLimit&) = delete;
+
+ private:
+  std::optional<std::string> old_;
+};
 
 const char* kScene = R"({
   "materials": {
@@ -130,6 +161,119 @@ TEST(SceneTextures, MtlMapsReachTheMeshParts) {
     EXPECT_EQ(e.line(), 2) << e.what();
     EXPECT_NE(std::string(e.what()).find("ks.png"), std::string::npos) << e.what();
   }
+}
+
+// One file named by several materials, by several maps of one material, and by
+// spellings of its path that differ only lexically is one texture: the scene's
+// objects hold the same Texture. Each copy of an 8192 x 8192 map would cost 1.4 GB.
+TEST(SceneTextures, OneFileIsOneTextureHoweverItIsNamed) {
+  const fs::path dir = folder("shared");
+  write_grey_png(dir / "a.png", 100);
+  fs::create_directories(dir / "sub");
+  spit(dir / "scene.json", R"({
+  "image": {"gamma": "srgb"},
+  "materials": {
+    "m1": {"diffuse_map": "a.png", "specular_map": "a.png", "normal_map": "a.png"},
+    "m2": {"diffuse_map": "./a.png"},
+    "m3": {"diffuse_map": ".//a.png", "alpha_map": "sub/../a.png"}
+  },
+  "objects": [{"sphere": {}, "material": "m1"}, {"cube": {}, "material": "m2"}, {"cube": {}, "material": "m3"}]
+})");
+  const SceneFile f = load_scene_file((dir / "scene.json").string());
+  ASSERT_EQ(f.scene.objects.size(), 3u);
+  const MaterialMaps& m1 = f.scene.objects[0].maps;
+  const Texture* colour = m1.diffuse.texture.get();
+  ASSERT_NE(colour, nullptr);
+  EXPECT_EQ(m1.specular.texture.get(), colour);
+  EXPECT_EQ(f.scene.objects[1].maps.diffuse.texture.get(), colour);
+  EXPECT_EQ(f.scene.objects[2].maps.diffuse.texture.get(), colour);
+  // A data map of the same file is decoded differently (not from sRGB): its own
+  // texture, itself shared.
+  const Texture* data = m1.normal.texture.get();
+  ASSERT_NE(data, nullptr);
+  EXPECT_NE(data, colour);
+  EXPECT_EQ(f.scene.objects[2].maps.alpha.texture.get(), data);
+}
+
+// MTL materials naming one file share it: within a part (map_Kd and map_Ks), across
+// the parts of a model given one cache (load_part_maps, scene_for_model), and with
+// the scene file's own maps when the model is a scene's mesh.
+TEST(SceneTextures, MtlMaterialsNamingOneFileShareIt) {
+  const fs::path dir = folder("mtl_shared");
+  write_grey_png(dir / "kd.png", 200);
+  spit(dir / "m.mtl", "newmtl a\nmap_Kd kd.png\nmap_Ks kd.png\nnewmtl b\nmap_Kd ./kd.png\n");
+  spit(dir / "m.obj",
+       "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\n"
+       "usemtl a\nf 1/1 2/2 3/3\nusemtl b\nf 2/2 4/4 3/3\n");
+  const Model model = load_model((dir / "m.obj").string());
+  ASSERT_EQ(model.parts.size(), 2u);
+
+  const MaterialMaps alone = load_part_maps(model.parts[0], ColorSpace::kLinear);
+  ASSERT_TRUE(alone.diffuse.on());
+  EXPECT_EQ(alone.specular.texture.get(), alone.diffuse.texture.get());
+
+  TextureCache cache;
+  const MaterialMaps a = load_part_maps(model.parts[0], ColorSpace::kLinear, &cache);
+  const MaterialMaps b = load_part_maps(model.parts[1], ColorSpace::kLinear, &cache);
+  EXPECT_EQ(cache.size(), 1u);
+  EXPECT_EQ(cache.memory_bytes(), a.diffuse.texture->memory_bytes());
+  EXPECT_EQ(b.diffuse.texture.get(), a.diffuse.texture.get());
+
+  const Scene viewed = scene_for_model(model, 1.0f);
+  ASSERT_EQ(viewed.objects.size(), 2u);
+  EXPECT_EQ(viewed.objects[0].maps.diffuse.texture.get(), viewed.objects[1].maps.diffuse.texture.get());
+
+  spit(dir / "scene.json", R"({"materials": {"t": {"diffuse_map": "kd.png"}},
+  "objects": [{"mesh": "m.obj"}, {"sphere": {}, "material": "t"}]})");
+  const SceneFile f = load_scene_file((dir / "scene.json").string());
+  ASSERT_EQ(f.scene.objects.size(), 3u);
+  const Texture* t = f.scene.objects[2].maps.diffuse.texture.get();
+  EXPECT_EQ(f.scene.objects[0].maps.diffuse.texture.get(), t);
+  EXPECT_EQ(f.scene.objects[1].maps.diffuse.texture.get(), t);
+}
+
+// The distinct textures of one scene are budgeted together: with room for one 256 x 256
+// texture and a half, a second file is refused by name, while more names of the first
+// cost nothing.
+TEST(SceneTextures, TexturesOfOneSceneShareAMemoryBudget) {
+  const fs::path dir = folder("budget");
+  write_grey_png(dir / "a.png", 10, 256);
+  write_grey_png(dir / "b.png", 20, 256);
+  const std::uint64_t one = load_texture((dir / "a.png").string(), ColorSpace::kLinear).memory_bytes();
+  ASSERT_GT(one, 1u << 20);  // 256 x 256 x 16 bytes and the mips: enough to dwarf the rest
+  const MemoryLimit limit(one * 3 / 2);
+
+  TextureCache cache;
+  const auto a = cache.load((dir / "a.png").string(), ColorSpace::kLinear);
+  EXPECT_EQ(cache.load((dir / "." / "a.png").string(), ColorSpace::kLinear), a);
+  try {
+    cache.load((dir / "b.png").string(), ColorSpace::kLinear);
+    FAIL() << "over budget, but loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), (dir / "b.png").string()) << e.describe();
+    EXPECT_NE(std::string(e.what()).find("memory"), std::string::npos) << e.describe();
+  }
+  EXPECT_EQ(cache.size(), 1u);  // the refused texture is not kept
+  EXPECT_EQ(cache.memory_bytes(), one);
+
+  spit(dir / "scene.json",
+       "{\"materials\": {\"a\": {\"diffuse_map\": \"a.png\", \"bump_map\": \"./a.png\"},\n"
+       "  \"b\": {\"diffuse_map\": \"b.png\"}}}");
+  try {
+    load_scene_file((dir / "scene.json").string());
+    FAIL() << "over budget, but loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2) << e.describe();
+    EXPECT_NE(std::string(e.what()).find("b.png"), std::string::npos) << e.describe();
+    EXPECT_NE(std::string(e.what()).find("memory"), std::string::npos) << e.describe();
+  }
+  // The same budget covers MTL maps: two parts with two files.
+  spit(dir / "m.mtl", "newmtl a\nmap_Kd a.png\nnewmtl b\nmap_Kd b.png\n");
+  spit(dir / "m.obj",
+       "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\n"
+       "usemtl a\nf 1/1 2/2 3/3\nusemtl b\nf 2/2 4/4 3/3\n");
+  const Model model = load_model((dir / "m.obj").string());
+  EXPECT_THROW(scene_for_model(model, 1.0f), InputError);
 }
 
 }  // namespace
