@@ -55,6 +55,10 @@ constexpr std::string_view kShadingKeys[] = {"mode",       "reflection",        
 constexpr std::string_view kMaterialKeys[] = {
     "ambient",      "diffuse",   "specular",  "shininess",  "emission",       "diffuse_map",  "specular_map",
     "emission_map", "alpha_map", "normal_map", "bump_map", "bump_scale", "texture_filter", "texture_wrap"};
+// The keys of kMaterialKeys that describe texture maps.
+constexpr std::string_view kTextureKeys[] = {"diffuse_map", "specular_map",   "emission_map",
+                                             "alpha_map",   "normal_map",     "bump_map",
+                                             "bump_scale",  "texture_filter", "texture_wrap"};
 constexpr std::string_view kDirectionalKeys[] = {"type", "direction", "ambient", "diffuse", "specular"};
 constexpr std::string_view kPointKeys[] = {"type", "position", "ambient", "diffuse", "specular", "attenuation"};
 constexpr std::string_view kSpotKeys[] = {"type",    "position", "direction", "cutoff",     "exponent",
@@ -845,6 +849,25 @@ class Reader {
     fail(v, message);
   }
 
+  // An object's "back_material": a Material only, since an object's texture maps
+  // (MaterialMaps) apply to both sides. Map keys written in place are refused at the
+  // key, before any file is loaded; a named material with maps at the name.
+  MaterialEntry back_material_ref(const Node& v) {
+    constexpr std::string_view kBothSides = "texture maps apply to both sides; give them in \"material\"";
+    if (v.kind == Kind::kObject) {
+      for (std::uint32_t i = 0; i < v.count; ++i) {
+        const Node& member = doc_.child(v, i);
+        const std::string_view key = doc_.key(member);
+        if (contains(kTextureKeys, key))
+          fail_key(member, quote(key) + " in \"back_material\": " + std::string(kBothSides));
+      }
+    }
+    MaterialEntry e = material_ref(v, "back_material");
+    if (e.maps.any())
+      fail(v, "\"back_material\" " + quote(doc_.string(v)) + " has texture maps: " + std::string(kBothSides));
+    return e;
+  }
+
   // ---- objects ----
 
   void read_objects(const Node& v, Scene& scene) {
@@ -876,7 +899,7 @@ class Reader {
     }
     std::optional<MaterialEntry> material, back_material;
     if (const Node* n = doc_.find(v, "material")) material = material_ref(*n, "material");
-    if (const Node* n = doc_.find(v, "back_material")) back_material = material_ref(*n, "back_material");
+    if (const Node* n = doc_.find(v, "back_material")) back_material = back_material_ref(*n);
     Mat4 world_from_model = Mat4::identity();
     if (const Node* n = doc_.find(v, "transform")) world_from_model = read_transform(*n);
 

@@ -276,4 +276,42 @@ TEST(SceneTextures, TexturesOfOneSceneShareAMemoryBudget) {
   EXPECT_THROW(scene_for_model(model, 1.0f), InputError);
 }
 
+// An object's maps apply to both of its sides, so a "back_material" cannot carry any:
+// they used to be dropped without a word.
+TEST(SceneTextures, BackMaterialWithTextureMapsIsRefused) {
+  const fs::path dir = folder("back");
+  write_grey_png(dir / "a.png", 100);
+  for (const char* key : {"\"diffuse_map\": \"a.png\"", "\"bump_scale\": 2", "\"texture_wrap\": \"clamp\""}) {
+    const std::string text = std::string("{\"objects\": [\n  {\"sphere\": {}, \"material\": {},\n") +
+                             "   \"back_material\": {\"diffuse\": [1, 0, 0], " + key + "}}]}";
+    try {
+      parse_scene(text, "scene.json", dir.string());
+      FAIL() << key;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "scene.json");
+      EXPECT_EQ(e.line(), 3) << e.describe();
+      EXPECT_EQ(e.column(), 44) << e.describe();  // the key
+      EXPECT_NE(std::string(e.what()).find("texture maps apply to both sides; give them in \"material\""),
+                std::string::npos)
+          << e.describe();
+    }
+  }
+  const std::string named =
+      R"({"materials": {"tex": {"diffuse_map": "a.png"}, "plain": {"diffuse": [1, 0, 0]}},
+"objects": [{"sphere": {}, "back_material": "tex"}]})";
+  try {
+    parse_scene(named, "scene.json", dir.string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2) << e.describe();
+    EXPECT_NE(std::string(e.what()).find("\"tex\" has texture maps"), std::string::npos) << e.describe();
+  }
+  // Plain back materials, and maps given in "material", are fine.
+  const SceneFile f = parse_scene(R"({"materials": {"tex": {"diffuse_map": "a.png"}, "plain": {}},
+"objects": [{"sphere": {}, "material": "tex", "back_material": "plain"}]})",
+                                  "scene.json", dir.string());
+  EXPECT_TRUE(f.scene.objects.at(0).maps.diffuse.on());
+  EXPECT_TRUE(f.scene.objects.at(0).back_material.has_value());
+}
+
 }  // namespace
