@@ -26,6 +26,12 @@ struct TextureMap {
   bool on() const { return texture && !texture->empty(); }
 };
 
+// Largest |bump_scale| the scene and MTL readers accept. Not a physical limit: at this
+// scale the smallest height step of an 8-bit map (1/255 between the two neighbours of
+// a central difference) tilts the normal by atan(500 / 255), about 63 degrees, so
+// larger values are taken for mistakes rather than rendered as noise.
+constexpr float kMaxBumpScale = 1000.0f;
+
 // Texture maps of a material (docs/textures.md). Texture coordinates come from the
 // mesh; a mesh without them is drawn without its maps.
 //   diffuse:  modulates the lit colour before the specular term is added (GL_MODULATE
@@ -40,7 +46,7 @@ struct TextureMap {
 // the mesh's own normals and ignore them.
 struct MaterialMaps {
   TextureMap diffuse, specular, emission, alpha, normal, bump;
-  float bump_scale = 1.0f;
+  float bump_scale = 1.0f;  // -kMaxBumpScale..kMaxBumpScale in scene and MTL files
   bool any() const {
     return diffuse.on() || specular.on() || emission.on() || alpha.on() || normal.on() || bump.on();
   }

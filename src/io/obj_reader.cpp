@@ -7,6 +7,7 @@
 // last element defined so far), usemtl, mtllib. l and p (lines, points) and the
 // free-form geometry statements are ignored; so are o, g, s and unknown keywords.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -87,6 +88,11 @@ std::string mtl_map(const LineScanner& sc, const std::vector<Token>& tok,
       }
       if (option.text == "-bm") {
         const float value = token_float(sc, tok[i], "bump multiplier");
+        // The scene file's bump_scale bound, so a model means the same in both.
+        if (!(std::fabs(value) <= kMaxBumpScale))
+          sc.fail_at(tok[i], "bump multiplier -bm must be between -" + std::to_string(int(kMaxBumpScale)) +
+                                 " and " + std::to_string(int(kMaxBumpScale)) + " (got " +
+                                 std::string(tok[i].text) + ")");
         if (bump_multiplier != nullptr) *bump_multiplier = value;
       }
       i += static_cast<std::size_t>(it->second);

@@ -812,7 +812,8 @@ class Reader {
     map("alpha_map", ColorSpace::kLinear, e.maps.alpha);
     map("normal_map", ColorSpace::kLinear, e.maps.normal);
     map("bump_map", ColorSpace::kLinear, e.maps.bump);
-    if (const Node* n = doc_.find(v, "bump_scale")) e.maps.bump_scale = between(*n, "bump_scale", -1000, 1000);
+    if (const Node* n = doc_.find(v, "bump_scale"))
+      e.maps.bump_scale = between(*n, "bump_scale", -kMaxBumpScale, kMaxBumpScale);
     lint_material(v, m, named);
     return e;
   }

@@ -314,4 +314,26 @@ TEST(SceneTextures, BackMaterialWithTextureMapsIsRefused) {
   EXPECT_TRUE(f.scene.objects.at(0).back_material.has_value());
 }
 
+// MTL "-bm" has the scene file's bump_scale bound.
+TEST(SceneTextures, MtlBumpMultiplierIsBoundedLikeBumpScale) {
+  const fs::path dir = folder("bm");
+  const std::string obj = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n";
+  spit(dir / "m.obj", obj);
+  for (const char* ok : {"1000", "-1000", "0.5"}) {
+    spit(dir / "m.mtl", std::string("newmtl a\nKd 1 1 1\nbump -bm ") + ok + " h.png\n");
+    EXPECT_FLOAT_EQ(load_model((dir / "m.obj").string()).parts.at(0).bump_multiplier, std::stof(ok));
+  }
+  for (const char* bad : {"1000.5", "-1e6", "3e38"}) {
+    spit(dir / "m.mtl", std::string("newmtl a\nKd 1 1 1\nbump -bm ") + bad + " h.png\n");
+    try {
+      load_model((dir / "m.obj").string());
+      FAIL() << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), (dir / "m.mtl").string()) << e.describe();
+      EXPECT_EQ(e.line(), 3) << e.describe();
+      EXPECT_NE(std::string(e.what()).find("between -1000 and 1000"), std::string::npos) << e.describe();
+    }
+  }
+}
+
 }  // namespace
