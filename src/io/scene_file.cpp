@@ -56,6 +56,10 @@ constexpr std::string_view kShadingKeys[] = {"mode",       "reflection",        
 constexpr std::string_view kMaterialKeys[] = {
     "ambient",      "diffuse",   "specular",  "shininess",  "emission",       "diffuse_map",  "specular_map",
     "emission_map", "alpha_map", "normal_map", "bump_map", "bump_scale", "texture_filter", "texture_wrap"};
+// The keys of kMaterialKeys that describe texture maps.
+constexpr std::string_view kTextureKeys[] = {"diffuse_map", "specular_map",   "emission_map",
+                                             "alpha_map",   "normal_map",     "bump_map",
+                                             "bump_scale",  "texture_filter", "texture_wrap"};
 constexpr std::string_view kDirectionalKeys[] = {"type", "direction", "ambient", "diffuse", "specular", "shadow"};
 constexpr std::string_view kPointKeys[] = {"type",     "position",    "ambient", "diffuse",
                                            "specular", "attenuation", "shadow"};
@@ -842,28 +846,25 @@ class Reader {
     map("alpha_map", ColorSpace::kLinear, e.maps.alpha);
     map("normal_map", ColorSpace::kLinear, e.maps.normal);
     map("bump_map", ColorSpace::kLinear, e.maps.bump);
-    if (const Node* n = doc_.find(v, "bump_scale")) e.maps.bump_scale = between(*n, "bump_scale", -1000, 1000);
+    if (const Node* n = doc_.find(v, "bump_scale"))
+      e.maps.bump_scale = between(*n, "bump_scale", -kMaxBumpScale, kMaxBumpScale);
     lint_material(v, m, named);
     return e;
   }
 
-  // A texture file named by `v`, relative to the scene's folder; loaded once per file
-  // and colour space.
+  // A texture file named by `v`, relative to the scene's folder; loaded through the
+  // scene's one cache, so each file is loaded once per colour space (MTL maps of the
+  // scene's meshes included) and the sum of their sizes is budgeted.
   std::shared_ptr<const Texture> texture(const Node& v, std::string_view key, ColorSpace space) {
     const std::string_view path = string(v, key);
     if (path.empty()) fail(v, quote(key) + " must not be empty");
     std::filesystem::path resolved(path);
     if (resolved.is_relative() && !base_dir_.empty()) resolved = std::filesystem::path(base_dir_) / resolved;
-    const std::string cache_key = resolved.string() + (space == ColorSpace::kSrgb ? "\nsrgb" : "\nlinear");
-    if (const auto it = textures_.find(cache_key); it != textures_.end()) return it->second;
-    std::shared_ptr<const Texture> t;
     try {
-      t = std::make_shared<const Texture>(load_texture(resolved.string(), space));
+      return textures_.load(resolved.string(), space);
     } catch (const Error& e) {
       fail(v, "cannot load texture " + quote(path) + ": " + e.what());
     }
-    textures_.emplace(cache_key, t);
-    return t;
   }
 
   // A name from "materials" or an inline material object.
@@ -881,6 +882,25 @@ class Reader {
       if (!suggestion.empty()) message += "; did you mean " + quote(suggestion) + "?";
     }
     fail(v, message);
+  }
+
+  // An object's "back_material": a Material only, since an object's texture maps
+  // (MaterialMaps) apply to both sides. Map keys written in place are refused at the
+  // key, before any file is loaded; a named material with maps at the name.
+  MaterialEntry back_material_ref(const Node& v) {
+    constexpr std::string_view kBothSides = "texture maps apply to both sides; give them in \"material\"";
+    if (v.kind == Kind::kObject) {
+      for (std::uint32_t i = 0; i < v.count; ++i) {
+        const Node& member = doc_.child(v, i);
+        const std::string_view key = doc_.key(member);
+        if (contains(kTextureKeys, key))
+          fail_key(member, quote(key) + " in \"back_material\": " + std::string(kBothSides));
+      }
+    }
+    MaterialEntry e = material_ref(v, "back_material");
+    if (e.maps.any())
+      fail(v, "\"back_material\" " + quote(doc_.string(v)) + " has texture maps: " + std::string(kBothSides));
+    return e;
   }
 
   // ---- objects ----
@@ -914,7 +934,7 @@ class Reader {
     }
     std::optional<MaterialEntry> material, back_material;
     if (const Node* n = doc_.find(v, "material")) material = material_ref(*n, "material");
-    if (const Node* n = doc_.find(v, "back_material")) back_material = material_ref(*n, "back_material");
+    if (const Node* n = doc_.find(v, "back_material")) back_material = back_material_ref(*n);
     Mat4 world_from_model = Mat4::identity();
     if (const Node* n = doc_.find(v, "transform")) world_from_model = read_transform(*n);
 
@@ -968,7 +988,7 @@ class Reader {
       apply_normals(p.mesh, normals);
       MaterialMaps maps;
       try {
-        maps = load_part_maps(p, color_maps_);
+        maps = load_part_maps(p, color_maps_, &textures_);
       } catch (const InputError& e) {
         fail(v, "cannot load a texture of mesh " + quote(path) + ": " + (e.file().empty() ? "" : e.file() + ": ") +
                     e.what());
@@ -1185,7 +1205,7 @@ class Reader {
   std::string base_dir_;
   std::optional<Gamma> gamma_override_;
   ColorSpace color_maps_ = ColorSpace::kLinear;
-  std::map<std::string, std::shared_ptr<const Texture>> textures_;
+  TextureCache textures_;  // every texture of the scene, shared and budgeted
   Document doc_;
   std::unordered_map<std::string, MaterialEntry> materials_;
   std::vector<std::string_view> material_names_;  // in file order, for suggestions
