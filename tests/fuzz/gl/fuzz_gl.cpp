@@ -25,6 +25,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -71,6 +72,12 @@ constexpr int kMaxSide = 64;
 const char* const kProcNames[] = {"glBegin", "glEnd", "glVertex3f", "gluSphere", "OSMesaMakeCurrent",
                                   "glTexImage2D", "", "glvertex3f", "OSMesaGetProcAddress"};
 
+// Calls f with the arguments evaluated left to right: the elements of a braced list are
+// sequenced, while a call's arguments are not (GCC evaluates them right to left, clang
+// left to right), so `f(in.f(), in.f())` would read an input differently in the replay
+// build than in the fuzzing build.
+#define in_order(f, ...) std::apply(f, std::tuple{__VA_ARGS__})
+
 // Byte source; exhausted input reads as zeros so every program terminates.
 struct Bytes {
   const std::uint8_t* p;
@@ -81,8 +88,14 @@ struct Bytes {
     --n;
     return *p++;
   }
-  std::uint16_t u16() { return static_cast<std::uint16_t>(u8() | (u8() << 8)); }
-  std::uint32_t u32() { return u16() | (static_cast<std::uint32_t>(u16()) << 16); }
+  std::uint16_t u16() {
+    const std::uint8_t low = u8();
+    return static_cast<std::uint16_t>(low | (u8() << 8));
+  }
+  std::uint32_t u32() {
+    const std::uint16_t low = u16();
+    return low | (static_cast<std::uint32_t>(u16()) << 16);
+  }
   // Mostly a table entry; sometimes raw bits.
   GLenum e() {
     const std::uint8_t b = u8();
@@ -199,9 +212,9 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
         if (s != nullptr && std::strlen(reinterpret_cast<const char*>(s)) > 1u << 16) die("runaway string");
         break;
       }
-      case 12: glHint(in.e(), in.e()); break;
-      case 13: glLightf(in.e(), in.e(), in.f()); break;
-      case 14: glLighti(in.e(), in.e(), in.i()); break;
+      case 12: in_order(glHint, in.e(), in.e()); break;
+      case 13: in_order(glLightf, in.e(), in.e(), in.f()); break;
+      case 14: in_order(glLighti, in.e(), in.e(), in.i()); break;
       case 15: {
         const GLenum light = in.e(), pname = in.e();
         fill_vectors(in, b);
@@ -209,7 +222,7 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
         glLightiv(light, pname, b->iv);
         break;
       }
-      case 16: glLightModelf(in.e(), in.f()); break;
+      case 16: in_order(glLightModelf, in.e(), in.f()); break;
       case 17: {
         const GLenum pname = in.e();
         fill_vectors(in, b);
@@ -217,7 +230,7 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
         glLightModeliv(pname, b->iv);
         break;
       }
-      case 18: glMaterialf(in.e(), in.e(), in.f()); break;
+      case 18: in_order(glMaterialf, in.e(), in.e(), in.f()); break;
       case 19: {
         const GLenum face = in.e(), pname = in.e();
         fill_vectors(in, b);
@@ -225,31 +238,31 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
         glMaterialiv(face, pname, b->iv);
         break;
       }
-      case 20: glColorMaterial(in.e(), in.e()); break;
+      case 20: in_order(glColorMaterial, in.e(), in.e()); break;
       case 21: glShadeModel(in.e()); break;
       case 22: glBegin(in.u8() % 12); break;
       case 23: glBegin(in.e()); break;
       case 24: glEnd(); break;
       case 25:
       case 26:
-      case 27: glVertex3f(in.f(), in.f(), in.f()); break;
-      case 28: glVertex2f(in.f(), in.f()); break;
-      case 29: glVertex4f(in.f(), in.f(), in.f(), in.f()); break;
-      case 30: glVertex3i(in.i(), in.i(), in.i()); break;
-      case 31: glVertex2s(static_cast<GLshort>(in.u16()), static_cast<GLshort>(in.u16())); break;
+      case 27: in_order(glVertex3f, in.f(), in.f(), in.f()); break;
+      case 28: in_order(glVertex2f, in.f(), in.f()); break;
+      case 29: in_order(glVertex4f, in.f(), in.f(), in.f(), in.f()); break;
+      case 30: in_order(glVertex3i, in.i(), in.i(), in.i()); break;
+      case 31: in_order(glVertex2s, static_cast<GLshort>(in.u16()), static_cast<GLshort>(in.u16())); break;
       case 32: {
         fill_vectors(in, b);
         glVertex4dv(b->dv);
         break;
       }
-      case 33: glNormal3f(in.f(), in.f(), in.f()); break;
-      case 34: glNormal3b(static_cast<GLbyte>(in.u8()), static_cast<GLbyte>(in.u8()), static_cast<GLbyte>(in.u8())); break;
-      case 35: glColor3f(in.f(), in.f(), in.f()); break;
-      case 36: glColor4ub(in.u8(), in.u8(), in.u8(), in.u8()); break;
-      case 37: glColor4f(in.f(), in.f(), in.f(), in.f()); break;
-      case 38: glColor3ui(in.u32(), in.u32(), in.u32()); break;
-      case 39: glTexCoord2f(in.f(), in.f()); break;
-      case 40: glTexCoord4d(in.d(), in.d(), in.d(), in.d()); break;
+      case 33: in_order(glNormal3f, in.f(), in.f(), in.f()); break;
+      case 34: in_order(glNormal3b, static_cast<GLbyte>(in.u8()), static_cast<GLbyte>(in.u8()), static_cast<GLbyte>(in.u8())); break;
+      case 35: in_order(glColor3f, in.f(), in.f(), in.f()); break;
+      case 36: in_order(glColor4ub, in.u8(), in.u8(), in.u8(), in.u8()); break;
+      case 37: in_order(glColor4f, in.f(), in.f(), in.f(), in.f()); break;
+      case 38: in_order(glColor3ui, in.u32(), in.u32(), in.u32()); break;
+      case 39: in_order(glTexCoord2f, in.f(), in.f()); break;
+      case 40: in_order(glTexCoord4d, in.d(), in.d(), in.d(), in.d()); break;
       case 41: glEnableClientState(in.u8() & 1 ? in.e() : GL_VERTEX_ARRAY + (in.u8() % 8)); break;
       case 42: glDisableClientState(in.u8() & 1 ? in.e() : GL_VERTEX_ARRAY + (in.u8() % 8)); break;
       case 43: {
@@ -259,13 +272,14 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
         for (std::size_t k = 0; k < len; ++k) b->arrays[at + k] = in.u8();
         break;
       }
-      case 44: glVertexPointer(in.small(5), in.e(), in.small(64), b->arrays + in.u8() % 64); break;
-      case 45: glNormalPointer(in.e(), in.small(64), b->arrays + in.u8() % 64); break;
-      case 46: glColorPointer(in.small(5), in.e(), in.small(64), b->arrays + in.u8() % 64); break;
-      case 47: glTexCoordPointer(in.small(5), in.e(), in.small(64), b->arrays + in.u8() % 64); break;
+      case 44: in_order(glVertexPointer, in.small(5), in.e(), in.small(64), b->arrays + in.u8() % 64); break;
+      case 45: in_order(glNormalPointer, in.e(), in.small(64), b->arrays + in.u8() % 64); break;
+      case 46: in_order(glColorPointer, in.small(5), in.e(), in.small(64), b->arrays + in.u8() % 64); break;
+      case 47: in_order(glTexCoordPointer, in.small(5), in.e(), in.small(64), b->arrays + in.u8() % 64); break;
       case 48: {
         const GLenum mode = in.u8() % 12;
-        const GLint first = static_cast<GLint>(in.u8() % 128) - (in.u8() == 255 ? 129 : 0);
+        const GLint first_byte = in.u8() % 128;
+        const GLint first = first_byte - (in.u8() == 255 ? 129 : 0);
         const GLsizei count = in.small(128);
         glDrawArrays(mode, first, count);
         break;
@@ -291,7 +305,7 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
       }
       case 50: glArrayElement(in.u8() & 0x80 ? in.i() : in.u8()); break;
       case 51: (void)glGenLists(in.small(8)); break;
-      case 52: glNewList(in.u8() % 16, in.u8() & 1 ? GL_COMPILE : (in.u8() & 1 ? GL_COMPILE_AND_EXECUTE : in.e())); break;
+      case 52: in_order(glNewList, in.u8() % 16, in.u8() & 1 ? GL_COMPILE : (in.u8() & 1 ? GL_COMPILE_AND_EXECUTE : in.e())); break;
       case 53: glEndList(); break;
       case 54: glCallList(in.u8() % 20); break;
       case 55: {
@@ -303,7 +317,7 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
         glCallLists(n, t < 200 ? kTypes[t % 10] : in.e(), b->lists);
         break;
       }
-      case 56: glDeleteLists(in.u8() % 20, in.small(30)); break;
+      case 56: in_order(glDeleteLists, in.u8() % 20, in.small(30)); break;
       case 57: (void)glIsList(in.u8() % 20); break;
       case 58: glListBase(in.u8() & 1 ? in.u8() % 20 : static_cast<GLuint>(in.i())); break;
       case 59: glMatrixMode(in.u8() & 1 ? GL_MODELVIEW + in.u8() % 3 : in.e()); break;
@@ -320,22 +334,22 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
       }
       case 63: glPushMatrix(); break;
       case 64: glPopMatrix(); break;
-      case 65: glTranslatef(in.f(), in.f(), in.f()); break;
-      case 66: glRotatef(in.f(), in.f(), in.f(), in.f()); break;
-      case 67: glScalef(in.f(), in.f(), in.f()); break;
-      case 68: glFrustum(in.d(), in.d(), in.d(), in.d(), in.d(), in.d()); break;
-      case 69: glOrtho(in.d(), in.d(), in.d(), in.d(), in.d(), in.d()); break;
-      case 70: glViewport(in.i(), in.i(), in.i(), in.i()); break;
-      case 71: glDepthRange(in.d(), in.d()); break;
-      case 72: glClearColor(in.f(), in.f(), in.f(), in.f()); break;
+      case 65: in_order(glTranslatef, in.f(), in.f(), in.f()); break;
+      case 66: in_order(glRotatef, in.f(), in.f(), in.f(), in.f()); break;
+      case 67: in_order(glScalef, in.f(), in.f(), in.f()); break;
+      case 68: in_order(glFrustum, in.d(), in.d(), in.d(), in.d(), in.d(), in.d()); break;
+      case 69: in_order(glOrtho, in.d(), in.d(), in.d(), in.d(), in.d(), in.d()); break;
+      case 70: in_order(glViewport, in.i(), in.i(), in.i(), in.i()); break;
+      case 71: in_order(glDepthRange, in.d(), in.d()); break;
+      case 72: in_order(glClearColor, in.f(), in.f(), in.f(), in.f()); break;
       case 73: glClearDepth(in.d()); break;
       case 74: glClear(in.u8() & 1 ? (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT) : in.u32()); break;
       case 75: glDepthFunc(in.u8() & 1 ? GL_NEVER + in.u8() % 8 : in.e()); break;
       case 76: glDepthMask(in.u8() & 1); break;
       case 77: glCullFace(in.e()); break;
       case 78: glFrontFace(in.e()); break;
-      case 79: glPolygonMode(in.e(), in.u8() & 1 ? GL_POINT + in.u8() % 3 : in.e()); break;
-      case 80: glScissor(in.i(), in.i(), in.i(), in.i()); break;
+      case 79: in_order(glPolygonMode, in.e(), in.u8() & 1 ? GL_POINT + in.u8() % 3 : in.e()); break;
+      case 80: in_order(glScissor, in.i(), in.i(), in.i(), in.i()); break;
       case 81: glPointSize(in.f()); break;
       case 82: glLineWidth(in.f()); break;
       case 83: {
@@ -357,18 +371,18 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
       }
       case 85: glFlush(); break;
       case 86: glFinish(); break;
-      case 87: gluPerspective(in.d(), in.d(), in.d(), in.d()); break;
-      case 88: gluLookAt(in.d(), in.d(), in.d(), in.d(), in.d(), in.d(), in.d(), in.d(), in.d()); break;
-      case 89: gluOrtho2D(in.d(), in.d(), in.d(), in.d()); break;
+      case 87: in_order(gluPerspective, in.d(), in.d(), in.d(), in.d()); break;
+      case 88: in_order(gluLookAt, in.d(), in.d(), in.d(), in.d(), in.d(), in.d(), in.d(), in.d(), in.d()); break;
+      case 89: in_order(gluOrtho2D, in.d(), in.d(), in.d(), in.d()); break;
       case 90: {
         fill_vectors(in, b);
         GLdouble proj[16], wx, wy, wz;
         for (int k = 0; k < 16; ++k) proj[k] = in.d();
         const GLint view[4] = {in.i(), in.i(), in.i(), in.i()};
         if (in.u8() & 1)
-          (void)gluProject(in.d(), in.d(), in.d(), b->dv, proj, view, &wx, &wy, &wz);
+          (void)in_order(gluProject, in.d(), in.d(), in.d(), b->dv, proj, view, &wx, &wy, &wz);
         else
-          (void)gluUnProject(in.d(), in.d(), in.d(), b->dv, proj, view, &wx, &wy, &wz);
+          (void)in_order(gluUnProject, in.d(), in.d(), in.d(), b->dv, proj, view, &wx, &wy, &wz);
         break;
       }
       case 91: {
@@ -389,17 +403,17 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
       case 93: {
         // Slices and stacks below 48 keep one input's vertex count modest.
         switch (in.u8() % 4) {
-          case 0: gluSphere(quad, in.d(), in.small(48), in.small(48)); break;
-          case 1: gluCylinder(quad, in.d(), in.d(), in.d(), in.small(48), in.small(48)); break;
-          case 2: gluDisk(quad, in.d(), in.d(), in.small(48), in.small(48)); break;
-          default: gluPartialDisk(quad, in.d(), in.d(), in.small(48), in.small(48), in.d(), in.d()); break;
+          case 0: in_order(gluSphere, quad, in.d(), in.small(48), in.small(48)); break;
+          case 1: in_order(gluCylinder, quad, in.d(), in.d(), in.d(), in.small(48), in.small(48)); break;
+          case 2: in_order(gluDisk, quad, in.d(), in.d(), in.small(48), in.small(48)); break;
+          default: in_order(gluPartialDisk, quad, in.d(), in.d(), in.small(48), in.small(48), in.d(), in.d()); break;
         }
         break;
       }
       case 94: {
         switch (in.u8() % 5) {
           case 0:
-            OSMesaPixelStore(in.u8() & 1 ? OSMESA_Y_UP : OSMESA_ROW_LENGTH, in.small(kMaxSide));
+            in_order(OSMesaPixelStore, in.u8() & 1 ? OSMESA_Y_UP : OSMESA_ROW_LENGTH, in.small(kMaxSide));
             track_extent(type, format);
             break;
           case 1: {
