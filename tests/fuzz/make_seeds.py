@@ -281,20 +281,133 @@ def gl_seeds():
         tri += bytes([33]) + f(F0) + f(F0) + f(F1)  # glNormal3f(0, 0, 1)
         tri += bytes([25]) + f(x) + f(y) + f(F0)    # glVertex3f
     tri += bytes([24])  # glEnd
-    lit = bytes([0, 0, 0, 0]) + bytes([0, 0, 1, 0])  # glEnable(table[0]), glEnable(table[1])
+    def enum(name):  # an enum argument: a table entry, by its index in kEnums
+        return bytes([0]) + struct.pack("<H", gl_enum_index(name))
+
+    lit = bytes([0]) + enum("GL_LIGHTING") + bytes([0]) + enum("GL_LIGHT0")  # glEnable
     write("gl", "triangle", header + tri + bytes([86]))
-    write("gl", "lit_triangle", header + lit + bytes([21, 0, 2, 0]) + tri + bytes([86, 83, 0, 0, 0, 0, 8, 8, 0, 0, 0, 1]))
+    # glShadeModel(GL_SMOOTH), the triangle, glReadPixels(0, 0, 8, 8, GL_RGBA, GL_FLOAT)
+    write("gl", "lit_triangle", header + lit + bytes([21]) + enum("GL_SMOOTH") + tri +
+          bytes([86, 83, 0, 0, 8, 8]) + enum("GL_RGBA") + bytes([1]))
     quad = bytes([93, 0, F_HALF, 12, 12])  # gluSphere(0.5, 12, 12)
     write("gl", "sphere_bytes", bytes([1, 0, 1, 31, 31]) + quad + bytes([86]))
     lists = bytes([51, 2, 52, 1, 1]) + tri + bytes([53, 54, 1, 55, 2, 1, 1, 86])
     write("gl", "display_list", header + lists)
     arrays = bytes([43, 0, 0, 36]) + struct.pack("<9f", -1, -1, 0, 1, -1, 0, 0, 1, 0)
-    arrays += bytes([41, 0, 0, 44, 3, 3, 12, 0])  # glEnableClientState(VERTEX), glVertexPointer(3, ?, 12)
+    arrays += bytes([41, 0, 0, 44, 3]) + enum("GL_FLOAT") + bytes([12, 0])  # glEnableClientState(VERTEX), glVertexPointer(3, GL_FLOAT, 12)
     arrays += bytes([48, 4, 0, 0, 3])  # glDrawArrays(GL_TRIANGLES, 0, 3)
     write("gl", "vertex_arrays", header + arrays + bytes([86]))
     hostile = header + bytes([22, 4]) + bytes([25, 23, 23, 23, 25, 21, 2, 0, 25, 19, 20, 0, 24])
     hostile += bytes([70, 26, 26, 24, 24, 29, 0x80 + 0, 0, 0, 0, 86])
     write("gl", "hostile_values", hostile)
+    texture_seeds_gl(header, tri)
+
+
+def gl_enum_index(name):
+    """Index of a GL enum in the interpreter's kEnums table (every #define of gl.h,
+    glu.h and osmesa.h with a hex value, in that order, as tests/fuzz/CMakeLists.txt
+    collects them)."""
+    import re
+    values = []
+    for h in ("gl.h", "glu.h", "osmesa.h"):
+        for line in open(os.path.join(ROOT, "include", "GL", h)):
+            m = re.match(r"#define ((?:GL|GLU|OSMESA)_[A-Za-z0-9_]+)[ \t]+0x[0-9A-Fa-f]+", line)
+            if m:
+                values.append(m.group(1))
+    return values.index(name)
+
+
+def texture_seeds_gl(header, tri):
+    F0, F1, FM1, F2 = 0, 2, 3, 5  # kFloats indices: 0, 1, -1, 2
+    RGBA, RGB, LUMINANCE_ALPHA, BGRA = 8, 6, 5, 9  # kPixelFormats
+    UBYTE, USHORT, FLOAT = 0, 2, 6  # kPixelTypes
+    I_RGBA, I_RGB, I_LUMINANCE, I_ALPHA8 = 9, 8, 5, 10  # kInternalFormats
+    MIN, MAG, WRAP_S, WRAP_T = 0, 1, 2, 3  # kTexParameterNames
+    NEAREST, LINEAR, LINEAR_MIPMAP_LINEAR, REPEAT, CLAMP_TO_EDGE, MIRRORED = 0, 1, 5, 6, 8, 9
+    MODULATE, DECAL, REPLACE = 160, 161, 163  # texture_int bytes for kTexEnvModes
+    side = {0: 0, 1: 1, 2: 2, 4: 3, 8: 4, 16: 5, 32: 6, 64: 7}  # pixel_side bytes
+
+    def fill(at, data):  # pixel contents
+        return bytes([112]) + struct.pack("<H", at) + bytes([len(data)]) + data
+
+    def image(level, w, h, ifmt=I_RGBA, fmt=RGBA, typ=UBYTE, src=0):
+        return bytes([102, 0, level, ifmt, side[w], side[h], 0, fmt, typ, src])
+
+    def param(pname, value):  # glTexParameteri
+        return bytes([105, 0, pname, 1, value])
+
+    def env(mode):  # glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, mode)
+        return bytes([107, 0, 1, 1, mode])
+
+    def quad(st):  # glBegin(GL_QUADS), four glTexCoord2f + glVertex2f
+        out = bytes([114, 7])
+        for (s_, t), (x, y) in zip(st, ((FM1, FM1), (F1, FM1), (F1, F1), (FM1, F1))):
+            out += bytes([s_, t, x, y])
+        return out
+
+    checker = bytes([255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 128, 255, 255, 255, 0] * 4)
+    setup = bytes([96, 4, 97, 0, 0]) + fill(0, checker)  # glGenTextures(4), bind the first
+    unit = ((F0, F0), (F1, F0), (F1, F1), (F0, F1))
+    beyond = ((FM1, FM1), (F2, FM1), (F2, F2), (FM1, F2))
+
+    # A 4x4 RGBA texture, linear filtering, modulated over a lit quad.
+    write("gl", "textured_quad", header + setup + image(0, 4, 4) + param(MIN, LINEAR) + param(MAG, NEAREST) +
+          bytes([100]) + env(MODULATE) + quad(unit) + bytes([86]))
+    # A full mipmap chain (4x4, 2x2, 1x1) with the default trilinear filter, texture
+    # coordinates beyond [0, 1] with each wrap mode, and hostile coordinates.
+    mip = header + setup + image(0, 4, 4) + image(1, 2, 2, src=3) + image(2, 1, 1, src=5)
+    mip += param(MIN, LINEAR_MIPMAP_LINEAR) + bytes([100]) + env(REPLACE)
+    for wrap in (REPEAT, CLAMP_TO_EDGE, MIRRORED):
+        mip += param(WRAP_S, wrap) + param(WRAP_T, wrap) + quad(beyond)
+    mip += quad(((21, 23), (23, 23), (19, 20), (17, 18))) + bytes([86])  # inf, NaN, FLT_MAX, 1e30
+    write("gl", "mipmapped_wraps", mip)
+    # Texture state and a textured triangle compiled into a display list, called twice,
+    # then the texture deleted and the list called again.
+    lst = header + setup + bytes([52, 1, 1]) + bytes([97, 0, 1]) + image(0, 2, 2, ifmt=I_LUMINANCE)
+    lst += param(MIN, NEAREST) + env(DECAL) + bytes([100]) + bytes([39, F0, F0]) + tri + bytes([53])
+    lst += bytes([54, 1, 65, 4, 0, 0, 54, 1, 98, 4, 54, 1, 86])
+    write("gl", "display_list_texture", lst)
+    # Sub-images through the unpack state: row length, skipped rows and pixels,
+    # alignment, swapped bytes; 16-bit and float sources, BGRA and luminance-alpha.
+    sub = header + setup + image(0, 8, 8, ifmt=I_RGB, fmt=BGRA, typ=USHORT) + param(MIN, LINEAR)
+    sub += bytes([113, 2, 64 + 12, 113, 3, 64 + 1, 113, 4, 64 + 2, 113, 5, 2, 113, 0, 1])
+    sub += bytes([104, 0, 0, 4 + 2, 4 + 1, 4, 3, LUMINANCE_ALPHA, FLOAT, 1])
+    sub += bytes([104, 0, 0, 4 + 7, 4 + 7, 2, 2, RGBA, UBYTE, 0])  # beyond the level: refused
+    sub += bytes([104, 0, 3, 4, 4, 1, 1, RGBA, UBYTE, 0])  # an unspecified level: refused
+    sub += bytes([100]) + quad(unit) + bytes([86])
+    write("gl", "sub_image_unpack", sub)
+    # Images without pixels, sizes the GL refuses, and an 8192 x 1 texture.
+    null = header + bytes([96, 2, 97, 0, 0])
+    null += bytes([103, 0, 0, I_RGBA, 3, 3, 0, RGBA, UBYTE])  # 4x4, undefined contents
+    null += bytes([103, 0, 0, I_ALPHA8, 11, 11, 0, RGBA, UBYTE])  # 8192 x 8192: GL_OUT_OF_MEMORY
+    null += bytes([103, 0, 0, I_RGBA, 14, 1, 0, RGBA, UBYTE])  # 16384 x 1: beyond GL_MAX_TEXTURE_SIZE
+    null += bytes([103, 0, 0, I_RGBA, 12, 2, 0, RGBA, UBYTE])  # 3 x 2: not a power of two
+    null += bytes([103, 0, 15, I_RGBA, 1, 1, 0, RGBA, UBYTE])  # level 15
+    null += bytes([103, 0, 0, I_RGBA, 11, 1, 224, 1, RGBA, UBYTE])  # border 1
+    null += bytes([103, 0, 0, I_RGBA, 11, 1, 0, RGBA, UBYTE]) + param(MIN, LINEAR)  # 8192 x 1
+    null += bytes([100]) + quad(beyond) + bytes([86])
+    write("gl", "null_images", null)
+    # Queries: parameters, level parameters, the environment, bindings and names.
+    q = header + setup + image(0, 4, 4) + bytes([108, 0, 1, 1]) + bytes([2, 4] * 16) + bytes([0])
+    for pname in range(7):
+        q += bytes([109, 0, pname])
+    for level in (0, 1, 14, 15):
+        for pname in range(5):
+            q += bytes([110, 0, level, pname])
+    q += bytes([111, 0, 1, 111, 0, 0, 1, 99, 0, 99, 1, 99, 200])
+    q += bytes([5, 0]) + struct.pack("<H", gl_enum_index("GL_TEXTURE_BINDING_2D")) + bytes([86])
+    write("gl", "texture_queries", q)
+    # A textured sphere (gluQuadricTexture) and textured vertex arrays.
+    sph = bytes([1, 0, 1, 31, 31]) + setup + image(0, 4, 4) + param(MIN, LINEAR) + bytes([100, 92, 3, 1])
+    sph += bytes([93, 0, 4, 12, 12])
+    coords = struct.pack("<6f", 0, 0, 1, 0, 0, 1) + struct.pack("<9f", -1, -1, 0, 1, -1, 0, 0, 1, 0)
+    sph += bytes([43, 0, 0, len(coords)]) + coords
+    sph += bytes([41, 0, 0, 41, 0, 4])  # glEnableClientState(GL_VERTEX_ARRAY), (GL_TEXTURE_COORD_ARRAY)
+    fl = struct.pack("<H", gl_enum_index("GL_FLOAT"))
+    sph += bytes([47, 2, 0]) + fl + bytes([8, 0])  # glTexCoordPointer(2, GL_FLOAT, 8, arrays)
+    sph += bytes([44, 3, 0]) + fl + bytes([12, 24])  # glVertexPointer(3, GL_FLOAT, 12, arrays + 24)
+    sph += bytes([48, 4, 0, 0, 3, 86])
+    write("gl", "textured_sphere_arrays", sph)
 
 
 if __name__ == "__main__":

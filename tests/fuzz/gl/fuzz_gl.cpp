@@ -8,8 +8,14 @@
 //
 // Pointers handed to the GL always point at buffers large enough for anything the
 // interpreter can ask for: vertex arrays have at most 256 elements of at most 64 bytes
-// apart, glReadPixels at most 64x64 pixels with pack parameters below 128. So an
+// apart, glReadPixels at most 64x64 pixels with pack parameters below 128, and
+// glTexImage2D and glTexSubImage2D read at most 64x64 pixels (larger sizes only when
+// the GL must refuse them, or with no pixels) with unpack parameters below 128. So an
 // out-of-bounds access found here is softlight's, not the program's.
+//
+// Texture images the program asks for without pixels are bounded too (kMaxNullTexels
+// each, kMaxProgramTexels over the program), so that one input cannot legitimately
+// fill the fuzzer's memory cap; requests the GL refuses by size are always made.
 //
 // After the program: glFinish, then the colour buffer must hold no NaN (float buffers)
 // and the bytes past the bound image (row length x height) must be untouched.
@@ -66,6 +72,66 @@ constexpr GLint kInts[] = {0,     1,     -1,    2,     3,      4,       7,      
                            16384, 16385, 32767, 65535, 1 << 20, 1 << 30, INT32_MAX, INT32_MIN, -2};
 
 constexpr GLenum kFormats[] = {OSMESA_RGBA, OSMESA_BGRA, OSMESA_ARGB, OSMESA_RGB, OSMESA_BGR};
+
+// Texture arguments: mostly values the GL accepts, and some it must refuse.
+constexpr GLint kInternalFormats[] = {1,
+                                      2,
+                                      3,
+                                      4,
+                                      GL_ALPHA,
+                                      GL_LUMINANCE,
+                                      GL_LUMINANCE_ALPHA,
+                                      GL_INTENSITY,
+                                      GL_RGB,
+                                      GL_RGBA,
+                                      GL_ALPHA8,
+                                      GL_LUMINANCE8,
+                                      GL_LUMINANCE4_ALPHA4,
+                                      GL_INTENSITY16,
+                                      GL_R3_G3_B2,
+                                      GL_RGB5,
+                                      GL_RGB8,
+                                      GL_RGBA4,
+                                      GL_RGB5_A1,
+                                      GL_RGBA8,
+                                      GL_RGB10_A2,
+                                      GL_RGBA16,
+                                      0,
+                                      5,
+                                      GL_BGRA,
+                                      -1};
+constexpr GLenum kPixelFormats[] = {GL_RED,  GL_GREEN, GL_BLUE, GL_ALPHA, GL_LUMINANCE,   GL_LUMINANCE_ALPHA,
+                                    GL_RGB,  GL_BGR,   GL_RGBA, GL_BGRA,  GL_COLOR_INDEX, GL_DEPTH_COMPONENT};
+constexpr GLenum kPixelTypes[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT,
+                                  GL_UNSIGNED_INT,  GL_INT,  GL_FLOAT,          GL_BITMAP};
+// Sides for calls with pixels: every accepted side is at most 64 (the pixel buffer's
+// bound); the others must be refused before any pixel is read.
+constexpr GLsizei kPixelSides[] = {0, 1, 2, 4, 8, 16, 32, 64};
+constexpr GLsizei kRefusedSides[] = {3, 5, 63, 65, 100, -1, -64, 16385, 32768, INT32_MAX, INT32_MIN};
+// Sides for calls without pixels, up to GL_MAX_TEXTURE_SIZE (8192) and beyond.
+constexpr GLsizei kNullSides[] = {0, 1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 8192, 3, -1, 16384, 16385, INT32_MAX, INT32_MIN};
+constexpr std::size_t kMaxNullTexels = std::size_t{1} << 16;
+constexpr std::size_t kMaxProgramTexels = std::size_t{1} << 22;
+constexpr GLenum kTexParameterNames[] = {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER,   GL_TEXTURE_WRAP_S,
+                                         GL_TEXTURE_WRAP_T,     GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_PRIORITY,
+                                         GL_TEXTURE_RESIDENT};
+constexpr GLenum kTexParameterValues[] = {GL_NEAREST,
+                                          GL_LINEAR,
+                                          GL_NEAREST_MIPMAP_NEAREST,
+                                          GL_LINEAR_MIPMAP_NEAREST,
+                                          GL_NEAREST_MIPMAP_LINEAR,
+                                          GL_LINEAR_MIPMAP_LINEAR,
+                                          GL_REPEAT,
+                                          GL_CLAMP,
+                                          GL_CLAMP_TO_EDGE,
+                                          GL_MIRRORED_REPEAT,
+                                          0,
+                                          GL_TEXTURE_2D};
+constexpr GLenum kTexLevelParameterNames[] = {GL_TEXTURE_WIDTH, GL_TEXTURE_HEIGHT, GL_TEXTURE_INTERNAL_FORMAT,
+                                              GL_TEXTURE_BORDER, GL_TEXTURE_RED_SIZE};
+constexpr GLenum kTexEnvModes[] = {GL_MODULATE, GL_DECAL, GL_BLEND, GL_REPLACE, 0x0104 /* GL_ADD, GL 1.3 */};
+constexpr GLenum kUnpackNames[] = {GL_UNPACK_SWAP_BYTES,  GL_UNPACK_LSB_FIRST,    GL_UNPACK_ROW_LENGTH,
+                                   GL_UNPACK_SKIP_ROWS,   GL_UNPACK_SKIP_PIXELS,  GL_UNPACK_ALIGNMENT};
 constexpr GLint kDepthBits[] = {0, 16, 24, 32};
 constexpr int kMaxSide = 64;
 
@@ -118,6 +184,12 @@ struct Bytes {
     if (b < 240) return static_cast<std::int8_t>(u8());
     return static_cast<GLint>(u32());
   }
+  // An entry of `table` for bytes below 240; above, the raw form `other` reads.
+  template <typename T, std::size_t N, typename F>
+  T pick(const T (&table)[N], F other) {
+    const std::uint8_t b = u8();
+    return b < 240 ? table[b % N] : static_cast<T>(other());
+  }
   // A small count or size: 0..limit, or occasionally a negative one.
   GLint small(int limit) {
     const std::uint8_t b = u8();
@@ -138,8 +210,11 @@ struct Buffers {
   std::uint16_t idx16[256];
   std::uint32_t idx32[256];
   std::uint8_t lists[16 * 4];
-  // glReadPixels: at most (127 + 64) rows of (127 + 64) pixels of 16 bytes, aligned to 8.
+  // glReadPixels, and the source of glTexImage2D and glTexSubImage2D: at most
+  // (127 + 64) rows of (127 + 64) pixels of 16 bytes, aligned to 8; the texture calls
+  // start up to 15 bytes in.
   alignas(16) std::uint8_t pixels[(127 + 64) * ((127 + 64) * 16 + 8) + 64];
+  GLuint textures[16];
   float fv[64];
   GLint iv[64];
   GLdouble dv[64];
@@ -155,6 +230,9 @@ Buffers* buffers() {
 // Bytes of the colour buffer the GL may legitimately have written so far: the largest
 // (row length or width) x height x bytes per pixel over every binding of the program.
 std::size_t g_extent = 0;
+
+// Texels the program's glTexImage2D calls have asked for so far.
+std::size_t g_texels = 0;
 
 void track_extent(GLenum type, GLenum format) {
   GLint w = 0, h = 0, row_length = 0;
@@ -180,12 +258,73 @@ void fill_vectors(Bytes& in, Buffers* b) {
   }
 }
 
+// A texture name: one glGenTextures returned, a small literal one (0 included), or
+// any value.
+GLuint texture_name(Bytes& in, const Buffers* b) {
+  const std::uint8_t k = in.u8();
+  if (k < 128) return b->textures[k % 16];
+  if (k < 240) return k % 32;
+  return static_cast<GLuint>(in.i());
+}
+
+GLenum texture_target(Bytes& in) { return in.u8() < 240 ? GL_TEXTURE_2D : in.e(); }
+GLint texture_level(Bytes& in) {
+  const std::uint8_t k = in.u8();
+  return k < 240 ? k % 16 : in.i();  // 0..14 are accepted
+}
+// A side for a call with pixels: accepted ones are at most 64.
+GLsizei pixel_side(Bytes& in) {
+  const std::uint8_t k = in.u8();
+  if (k < 160) return kPixelSides[k % (sizeof kPixelSides / sizeof kPixelSides[0])];
+  return kRefusedSides[k % (sizeof kRefusedSides / sizeof kRefusedSides[0])];
+}
+// A glTexSubImage2D side: any up to 64, or one refused.
+GLsizei sub_side(Bytes& in) {
+  const std::uint8_t k = in.u8();
+  if (k < 200) return k % 65;
+  return k < 230 ? -(k % 4) - 1 : kRefusedSides[6 + k % 5];
+}
+GLint texture_offset(Bytes& in) {
+  const std::uint8_t k = in.u8();
+  return k < 240 ? static_cast<GLint>(k % 72) - 4 : in.i();
+}
+const void* pixel_source(Bytes& in, Buffers* b) {
+  const std::uint8_t k = in.u8();
+  return k == 255 ? nullptr : b->pixels + k % 16;
+}
+// Whether a glTexImage2D without pixels may go ahead: sizes the GL must refuse always
+// do; accepted ones only within the per-call and per-program texel bounds.
+bool null_image_allowed(GLsizei w, GLsizei h) {
+  auto accepted = [](GLsizei s) { return s >= 0 && s <= 16384 && (s & (s - 1)) == 0; };
+  if (!accepted(w) || !accepted(h)) return true;
+  const std::size_t texels = std::size_t(w) * std::size_t(h);
+  if (texels > (std::size_t{1} << 24)) return true;  // refused: GL_OUT_OF_MEMORY
+  if (texels > kMaxNullTexels || g_texels + texels > kMaxProgramTexels) return false;
+  g_texels += texels;
+  return true;
+}
+
+// glTexParameter and glTexEnv values: mostly meaningful ones, or any int or float.
+GLint texture_int(Bytes& in) {
+  const std::uint8_t k = in.u8();
+  if (k < 160) return static_cast<GLint>(kTexParameterValues[k % (sizeof kTexParameterValues / sizeof kTexParameterValues[0])]);
+  if (k < 200) return static_cast<GLint>(kTexEnvModes[k % (sizeof kTexEnvModes / sizeof kTexEnvModes[0])]);
+  return in.i();
+}
+float texture_float(Bytes& in) { return in.u8() < 200 ? static_cast<float>(texture_int(in)) : in.f(); }
+
+// With SOFTLIGHT_FUZZ_VERBOSE set, each opcode is printed with the error it left (the
+// glGetError call clears it, so programs behave differently: for reading seeds only).
+const bool g_verbose = std::getenv("SOFTLIGHT_FUZZ_VERBOSE") != nullptr;
+
 void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int width_cap, int height_cap) {
   Buffers* b = buffers();
   int ops = 0;
+  std::uint8_t op = 0;
   while (!in.empty() && ++ops < 4096) {
-    const std::uint8_t op = in.u8();
-    switch (op % 96) {
+    if (g_verbose && ops > 1) std::fprintf(stderr, "op %u: error 0x%x\n", op % 120u, glGetError());
+    op = in.u8();
+    switch (op % 120) {
       case 0: glEnable(in.e()); break;
       case 1: glDisable(in.e()); break;
       case 2: (void)glIsEnabled(in.e()); break;
@@ -437,7 +576,7 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
         }
         break;
       }
-      default: {
+      case 95: {
         switch (in.u8() % 3) {
           case 0: {
             // Rebind the same context to a different size within the buffer.
@@ -455,6 +594,157 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
         }
         break;
       }
+      // Textures.
+      case 96: glGenTextures(in.small(16), b->textures); break;
+      case 97: {
+        const GLenum target = texture_target(in);
+        glBindTexture(target, texture_name(in, b));
+        break;
+      }
+      case 98: {
+        const GLsizei n = in.small(16);
+        glDeleteTextures(n, b->textures);
+        break;
+      }
+      case 99: (void)glIsTexture(texture_name(in, b)); break;
+      case 100: glEnable(GL_TEXTURE_2D); break;
+      case 101: glDisable(GL_TEXTURE_2D); break;
+      case 102: {
+        const GLenum target = texture_target(in);
+        const GLint level = texture_level(in);
+        const GLint internal_format = in.pick(kInternalFormats, [&] { return in.i(); });
+        const GLsizei w = pixel_side(in), h = pixel_side(in);
+        const GLint border = in.u8() < 224 ? 0 : in.i();
+        const GLenum format = in.pick(kPixelFormats, [&] { return in.e(); });
+        const GLenum type = in.pick(kPixelTypes, [&] { return in.e(); });
+        glTexImage2D(target, level, internal_format, w, h, border, format, type, pixel_source(in, b));
+        break;
+      }
+      case 103: {
+        const GLenum target = texture_target(in);
+        const GLint level = texture_level(in);
+        const GLint internal_format = in.pick(kInternalFormats, [&] { return in.i(); });
+        const GLsizei w = in.pick(kNullSides, [&] { return in.i(); });
+        const GLsizei h = in.pick(kNullSides, [&] { return in.i(); });
+        const GLint border = in.u8() < 224 ? 0 : in.i();
+        const GLenum format = in.pick(kPixelFormats, [&] { return in.e(); });
+        const GLenum type = in.pick(kPixelTypes, [&] { return in.e(); });
+        if (null_image_allowed(w, h)) glTexImage2D(target, level, internal_format, w, h, border, format, type, nullptr);
+        break;
+      }
+      case 104: {
+        const GLenum target = texture_target(in);
+        const GLint level = texture_level(in);
+        const GLint x = texture_offset(in), y = texture_offset(in);
+        const GLsizei w = sub_side(in), h = sub_side(in);
+        const GLenum format = in.pick(kPixelFormats, [&] { return in.e(); });
+        const GLenum type = in.pick(kPixelTypes, [&] { return in.e(); });
+        glTexSubImage2D(target, level, x, y, w, h, format, type, pixel_source(in, b));
+        break;
+      }
+      case 105: {
+        const GLenum target = texture_target(in);
+        const GLenum pname = in.pick(kTexParameterNames, [&] { return in.e(); });
+        if (in.u8() & 1)
+          glTexParameteri(target, pname, texture_int(in));
+        else
+          glTexParameterf(target, pname, texture_float(in));
+        break;
+      }
+      case 106: {
+        const GLenum target = texture_target(in);
+        const GLenum pname = in.pick(kTexParameterNames, [&] { return in.e(); });
+        const bool as_float = in.u8() & 1;
+        fill_vectors(in, b);
+        if (in.u8() & 1) {
+          b->iv[0] = texture_int(in);
+          b->fv[0] = static_cast<float>(b->iv[0]);
+        }
+        if (as_float)
+          glTexParameterfv(target, pname, b->fv);
+        else
+          glTexParameteriv(target, pname, b->iv);
+        break;
+      }
+      case 107: {
+        const GLenum target = in.u8() < 240 ? GL_TEXTURE_ENV : in.e();
+        const GLenum pname = in.u8() & 1 ? GL_TEXTURE_ENV_MODE : (in.u8() & 1 ? GL_TEXTURE_ENV_COLOR : in.e());
+        if (in.u8() & 1)
+          glTexEnvi(target, pname, texture_int(in));
+        else
+          glTexEnvf(target, pname, texture_float(in));
+        break;
+      }
+      case 108: {
+        const GLenum target = in.u8() < 240 ? GL_TEXTURE_ENV : in.e();
+        const GLenum pname = in.u8() & 1 ? GL_TEXTURE_ENV_COLOR : (in.u8() & 1 ? GL_TEXTURE_ENV_MODE : in.e());
+        const bool as_float = in.u8() & 1;
+        fill_vectors(in, b);
+        if (in.u8() & 1) {
+          b->iv[0] = texture_int(in);
+          b->fv[0] = static_cast<float>(b->iv[0]);
+        }
+        if (as_float)
+          glTexEnvfv(target, pname, b->fv);
+        else
+          glTexEnviv(target, pname, b->iv);
+        break;
+      }
+      case 109: {
+        const GLenum target = texture_target(in);
+        const GLenum pname = in.pick(kTexParameterNames, [&] { return in.e(); });
+        glGetTexParameteriv(target, pname, b->iv);
+        glGetTexParameterfv(target, pname, b->fv);
+        break;
+      }
+      case 110: {
+        const GLenum target = texture_target(in);
+        const GLint level = texture_level(in);
+        const GLenum pname = in.pick(kTexLevelParameterNames, [&] { return in.e(); });
+        glGetTexLevelParameteriv(target, level, pname, b->iv);
+        glGetTexLevelParameterfv(target, level, pname, b->fv);
+        break;
+      }
+      case 111: {
+        const GLenum target = in.u8() < 240 ? GL_TEXTURE_ENV : in.e();
+        const GLenum pname = in.u8() & 1 ? GL_TEXTURE_ENV_MODE : (in.u8() & 1 ? GL_TEXTURE_ENV_COLOR : in.e());
+        glGetTexEnviv(target, pname, b->iv);
+        glGetTexEnvfv(target, pname, b->fv);
+        break;
+      }
+      case 112: {
+        // Pixel contents: a run of input bytes at an offset.
+        const std::size_t at = in.u16() % sizeof b->pixels;
+        const std::size_t len = std::min<std::size_t>(in.u8(), sizeof b->pixels - at);
+        for (std::size_t k = 0; k < len; ++k) b->pixels[at + k] = in.u8();
+        break;
+      }
+      case 113: {
+        // Unpack parameters, below 128 like case 84's.
+        const GLenum pname = in.pick(kUnpackNames, [&] { return in.e(); });
+        const std::uint8_t k = in.u8();
+        glPixelStorei(pname, k < 64 ? k % 9 : k < 192 ? k - 64 : 191 - k);
+        break;
+      }
+      case 114: {
+        // A textured quad (or other primitive) of four vertices.
+        glBegin(in.u8() % 10);
+        for (int k = 0; k < 4; ++k) {
+          in_order(glTexCoord2f, in.f(), in.f());
+          in_order(glVertex2f, in.f(), in.f());
+        }
+        glEnd();
+        break;
+      }
+      case 115: glTexCoord1f(in.f()); break;
+      case 116: in_order(glTexCoord3f, in.f(), in.f(), in.f()); break;
+      case 117: in_order(glTexCoord2s, static_cast<GLshort>(in.u16()), static_cast<GLshort>(in.u16())); break;
+      case 118: {
+        fill_vectors(in, b);
+        glTexCoord4fv(b->fv);
+        break;
+      }
+      default: (void)glIsEnabled(GL_TEXTURE_2D); break;
     }
   }
 }
@@ -476,6 +766,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!OSMesaMakeCurrent(ctx, b->color, type, width, height)) die("OSMesaMakeCurrent failed");
   GLUquadric* quad = gluNewQuadric();
   g_extent = 0;
+  g_texels = 0;
+  std::memset(b->textures, 0, sizeof b->textures);
   track_extent(type, format);
   run_program(in, quad, type, format, width, height);
   // GL_OUT_OF_MEMORY is allowed (display lists beyond their cap); the context must
