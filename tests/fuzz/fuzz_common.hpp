@@ -12,14 +12,18 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "softlight/error.hpp"
 #include "softlight/image.hpp"
 #include "softlight/mesh_io.hpp"
 #include "softlight/model_view.hpp"
 #include "softlight/scene.hpp"
+#include "softlight/texture.hpp"
 
 namespace softlight::fuzz {
 
@@ -56,6 +60,12 @@ inline std::string write_scratch(const std::string& name, std::string_view bytes
   return p.string();
 }
 
+// With SOFTLIGHT_FUZZ_VERBOSE set, refusals are printed (to see what a seed reaches).
+inline bool verbose() {
+  static const bool on = std::getenv("SOFTLIGHT_FUZZ_VERBOSE") != nullptr;
+  return on;
+}
+
 // Bad input must come back as a softlight::Error (InputError, or LimitError for sizes);
 // anything else (std::out_of_range, a JSON library exception, bad_alloc from an
 // unchecked count) is a bug the fuzzer should report, so it aborts.
@@ -64,7 +74,8 @@ bool accepts(F&& f) {
   try {
     f();
     return true;
-  } catch (const Error&) {
+  } catch (const Error& e) {
+    if (verbose()) std::fprintf(stderr, "fuzz: refused: %s\n", e.what());
     return false;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fuzz: escaped exception (not softlight::Error): %s\n", e.what());
@@ -90,6 +101,7 @@ inline void render_and_check(const Scene& scene, RenderOptions options) {
   options.progress = nullptr;
   Image image;
   if (!accepts([&] { image = render(scene, options); })) return;
+  if (verbose()) std::fprintf(stderr, "fuzz: rendered %zu objects, %zu lights\n", scene.objects.size(), scene.lights.size());
   for (int y = 0; y < image.height(); ++y)
     for (int x = 0; x < image.width(); ++x) {
       const Vec4 p = image.pixel(x, y);
@@ -101,8 +113,26 @@ inline void render_and_check(const Scene& scene, RenderOptions options) {
 // fast, and the pipeline gets large inputs from the robustness tests.
 constexpr std::size_t kMaxRenderedTriangles = 200000;
 
+// A small texture standing in for every map a fuzzed file names: 4 x 4 texels of
+// varying colour and alpha (so alpha, bump and normal maps have gradients), mipmapped
+// down to 1 x 1 like a loaded file.
+inline std::shared_ptr<const Texture> fixture_texture() {
+  static const std::shared_ptr<const Texture> texture = [] {
+    Image image(4, 4, PixelFormat::kRgba8);
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 4; ++x)
+        image.set_pixel(x, y, {x / 3.0f, y / 3.0f, (x + y) % 2 ? 1.0f : 0.25f, (x * y) / 9.0f});
+    return std::make_shared<const Texture>(Texture::from_image(image, ColorSpace::kLinear));
+  }();
+  return texture;
+}
+
 // Mesh readers go through load_model, as the command does, with limits that keep one
-// input within the fuzzer's memory cap, then render what loaded.
+// input within the fuzzer's memory cap, then render what loaded. Texture files the
+// model names (MTL maps, glTF images) are not read: a fuzzed map line can name any
+// file of the machine, and texture decoding has its own target. Each named map gets
+// the fixture texture instead, so textured shading still sees the fuzzed texture
+// coordinates and bump multiplier.
 inline void fuzz_model_file(const std::string& path) {
   MeshLimits limits;
   limits.max_triangles = std::size_t{1} << 22;
@@ -110,12 +140,29 @@ inline void fuzz_model_file(const std::string& path) {
   Model model;
   if (!accepts([&] { model = load_model(path, limits); })) return;
   require(!model.parts.empty(), "load_model returned no parts");
-  for (const MeshPart& part : model.parts)
+  std::vector<MaterialMaps> maps(model.parts.size());
+  for (std::size_t i = 0; i < model.parts.size(); ++i) {
+    MeshPart& part = model.parts[i];
     for (const Vec3& p : part.mesh.positions)
       require(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z), "non-finite position accepted");
+    require(std::isfinite(part.bump_multiplier), "non-finite bump multiplier accepted");
+    const std::pair<std::string*, TextureMap*> named[] = {
+        {&part.diffuse_map, &maps[i].diffuse}, {&part.specular_map, &maps[i].specular},
+        {&part.emission_map, &maps[i].emission}, {&part.alpha_map, &maps[i].alpha},
+        {&part.normal_map, &maps[i].normal}, {&part.bump_map, &maps[i].bump}};
+    for (const auto& [file, map] : named) {
+      if (file->empty()) continue;
+      require(std::filesystem::path(*file).is_absolute(), "texture path is not absolute");
+      map->texture = fixture_texture();
+      file->clear();
+    }
+    maps[i].bump_scale = part.bump_multiplier;
+  }
   if (model.triangle_count() > kMaxRenderedTriangles) return;
   Scene scene;
   if (!accepts([&] { scene = scene_for_model(model, 4.0f / 3.0f); })) return;
+  require(scene.objects.size() == maps.size(), "scene_for_model: one object per part");
+  for (std::size_t i = 0; i < maps.size(); ++i) scene.objects[i].maps = maps[i];
   render_and_check(scene, RenderOptions{});
 }
 

@@ -79,6 +79,22 @@ def obj_seeds():
     write("obj", "weights_crlf", "v 0 0 0 1\r\nv 1 0 0 1\r\nv 0 1 0 1\r\nvt 0.5\r\nf 1/1 2/1 3/1\r\n")
     write("obj", "illum0", "mtllib model.mtl\nusemtl glow\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n\0"
                            "newmtl glow\nKd 1 1 0\nKe 0.1 0.1 0.1\nillum 0\n")
+    # Texture maps of every kind with their options; the harness gives each named map a
+    # fixture texture rather than reading the file.
+    quad = ("mtllib model.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 4 0\nvt 4 4\nvt 0 4\n"
+            "vn 0 0 1\nusemtl maps\nf 1/1/1 2/2/1 3/3/1\nusemtl bumpy\nf 1/1/1 3/3/1 4/4/1\n"
+            "usemtl maps\nf 1//1 3//1 4//1\n")
+    write("obj", "texture_maps", quad + "\0" +
+          "newmtl maps\nKd 1 1 1\nKs 0.5 0.5 0.5\nNs 20\nKe 0.2 0.2 0.2\nd 0.75\n"
+          "map_Kd -clamp on -s 2 2 1 -o 0.5 0.5 0 diffuse.png\nmap_Ks -mm 0 1 spec.jpg\n"
+          "map_Ke -blendu off -blendv on emission map.bmp\nmap_d -imfchan r alpha.png\nnorm normal.png\n"
+          "newmtl bumpy\nKd 0.5 0.5 0.5\nbump -bm 2.5 -texres 64 bump.png\n")
+    write("obj", "bump_variants", quad.replace("usemtl bumpy", "usemtl other") + "\0" +
+          "newmtl maps\nmap_Bump -bm -1 -boost 2 -cc on height.png\nmap_Kn -type sphere n.png\n"
+          "newmtl other\nmap_bump -t 0.1 0.1 -bm 1e-3 /absolute/bump.png\nmap_Kd ../up/a folder/with spaces.png   \n")
+    write("obj", "map_errors", quad + "\0" + "newmtl maps\nbump -bm\n")
+    write("obj", "map_unknown_option", quad + "\0" + "newmtl maps\nmap_Kd -sharpen 2 x.png\n")
+    write("obj", "map_no_file", quad + "\0" + "newmtl maps\nmap_d -bm 1\n")
     copy("obj", "meshes/cube.obj", "meshes/tetra.obj", "cli/tetra.obj", "cli/bad_face.obj",
          "scenes/models/two_parts.obj")
 
