@@ -235,6 +235,79 @@ def scene_seeds():
                             '"height": 16}, "objects": [{"cube": {}}], "lights": [{"type": "point", '
                             '"position": [1, 1, 1], "attenuation": "none"}]}')
     write("scene", "empty", "{}")
+    # Texture maps: the fixtures of fuzz_scene.cpp's scratch folder (tex.png 4x4, odd.png 3x5,
+    # textured.obj whose MTL names every kind of map).
+    maps = {"diffuse_map": "tex.png", "specular_map": "odd.png", "emission_map": "tex.png",
+            "alpha_map": "odd.png", "normal_map": "tex.png", "bump_map": "odd.png", "bump_scale": -2.5}
+    write("scene", "texture_maps", json.dumps({
+        "image": {"width": 32, "height": 24, "gamma": "srgb"},
+        "lights": [{"type": "point", "position": [1, 2, 3]}],
+        "materials": {
+            "all": dict(maps, diffuse=[1, 1, 1, 0.5], specular=[0.5, 0.5, 0.5], shininess=16,
+                        emission=[0.1, 0, 0], texture_filter="trilinear", texture_wrap="mirror"),
+            "nearest": {"diffuse_map": "tex.png", "texture_filter": "nearest", "texture_wrap": "clamp"},
+            "linear": {"bump_map": "tex.png", "bump_scale": 1000, "texture_filter": "linear",
+                       "texture_wrap": "repeat"}},
+        "objects": [{"plane": {"size": [3, 3]}, "material": "all"},
+                    {"sphere": {"radius": 0.5}, "material": "nearest", "transform": {"translate": [1, 0, 0]}},
+                    {"torus": {}, "material": "linear"},
+                    {"mesh": "textured.obj"},
+                    {"mesh": "textured.obj", "material": {"normal_map": "odd.png"}}]}, indent=1))
+    # Area lights (rectangle and disc), global illumination, anti-aliasing and SSAO.
+    write("scene", "area_lights", json.dumps({
+        "image": {"width": 24, "height": 18},
+        "shading": {"energy_conserving": True, "reflection": "phong"},
+        "lights": [{"type": "area", "shape": "rectangle", "position": [0, 2, 0], "half_u": [0.5, 0, 0],
+                    "half_v": [0, 0, 0.5], "diffuse": [2, 2, 2], "specular": [1, 1, 1], "ambient": [0.1, 0.1, 0.1],
+                    "attenuation": {"inverse_square": 2}, "samples": [3, 5], "seed": 7},
+                   {"type": "area", "shape": "disc", "position": [1, 1, 1], "normal": [-1, -1, -1],
+                    "radius": 0.25, "samples": 4, "attenuation": [1, 0.5, 0.25]},
+                   {"type": "area", "position": [0, 0, 3], "half_u": [1, 0, 0], "half_v": [0.5, 1, 0],
+                    "samples": 64}],
+        "materials": {"shiny": {"specular": [0.8, 0.8, 0.8], "shininess": 128}},
+        "objects": [{"sphere": {}, "material": "shiny"}, {"plane": {}, "transform": {"translate": [0, -1, 0]}}]},
+        indent=1))
+    write("scene", "global_illumination", json.dumps({
+        "image": {"width": 24, "height": 18},
+        "ambient": [0, 0, 0],
+        "global_illumination": {"enabled": True, "vpl_count": 64, "clamp": 0.1, "bounce": True, "seed": 3},
+        "lights": [{"type": "directional", "direction": [0, -1, 0]}],
+        "objects": [{"cube": {}, "material": {"emission": [4, 2, 1]}, "transform": {"scale": 0.3}},
+                    {"plane": {"size": [4, 4]}, "transform": {"translate": [0, -0.5, 0]}}]}, indent=1))
+    write("scene", "gi_off", '{"global_illumination": {"enabled": false, "vpl_count": 4096}, '
+                             '"objects": [{"sphere": {}, "material": {"emission": [1, 1, 1]}}]}')
+    write("scene", "antialiasing_ssao", json.dumps({
+        "image": {"width": 24, "height": 18, "samples": 16, "sample_pattern": "ordered", "filter": "tent",
+                  "ssao": {"enabled": True, "radius": 0.3, "samples": 256, "strength": 16, "blur": False}},
+        "shading": {"energy_conserving": False, "mode": "gouraud"},
+        "lights": [{"type": "spot", "position": [0, 3, 3], "direction": [0, -1, -1], "cutoff": 40}],
+        "objects": [{"cube": {}}, {"plane": {"size": [5, 5]}, "transform": {"translate": [0, -0.5, 0]}}]},
+        indent=1))
+    write("scene", "ssao_defaults", '{"image": {"samples": 4, "sample_pattern": "rotated", "filter": "box", '
+                                    '"ssao": {}}, "objects": [{"torus": {}}, {"cube": {"size": 0.5}}]}')
+    # Many area-light samples and VPLs: the harness lowers them before rendering.
+    write("scene", "heavy_lighting", json.dumps({
+        "image": {"samples": 16},
+        "global_illumination": {"vpl_count": 4096, "bounce": True},
+        "ambient": [0, 0, 0],
+        "lights": [{"type": "area", "position": [0, 2, 0], "half_u": [1, 0, 0], "half_v": [0, 0, 1],
+                    "samples": 64}] * 4,
+        "objects": [{"sphere": {}, "material": {"emission": [1, 1, 1]}}, {"plane": {}}]}))
+    # Files the texture and mesh readers must refuse at once, neither blocking (a FIFO
+    # with no writer) nor reading without end (/dev/zero): special files named directly,
+    # and the fixtures fifo.*, zero.* (symlinks to /dev/zero), dir.png, empty.png.
+    for name, path in (("dev_zero", "/dev/zero"), ("dev_null", "/dev/null"), ("dev_urandom", "/dev/urandom"),
+                       ("proc_self_mem", "/proc/self/mem"), ("proc_self_maps", "/proc/self/maps"),
+                       ("root_dir", "/"), ("fifo", "fifo.png"), ("zero_symlink", "zero.png"),
+                       ("directory", "dir.png"), ("empty_file", "empty.png"), ("not_an_image", "not_an_image.png"),
+                       ("missing", "missing.png")):
+        write("scene", "texture_" + name, json.dumps(
+            {"objects": [{"plane": {}, "material": {"diffuse_map": path}}]}))
+    for name, path in (("dev_zero", "/dev/zero"), ("proc_self_mem", "/proc/self/mem"), ("fifo", "fifo.obj"),
+                       ("zero_symlink", "zero.obj"), ("directory", "/dev")):
+        write("scene", "mesh_" + name, json.dumps({"objects": [{"mesh": path}]}))
+    write("scene", "outside_paths", json.dumps(
+        {"objects": [{"mesh": "../tetra.obj"}, {"plane": {}, "material": {"bump_map": "/etc/hostname"}}]}))
     copy("scene", "scenes/full.json", "scenes/bad_cutoff.json", "cli/spheres.json", "cli/broken.json",
          "cli/huge.json")
 
