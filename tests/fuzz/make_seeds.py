@@ -79,6 +79,22 @@ def obj_seeds():
     write("obj", "weights_crlf", "v 0 0 0 1\r\nv 1 0 0 1\r\nv 0 1 0 1\r\nvt 0.5\r\nf 1/1 2/1 3/1\r\n")
     write("obj", "illum0", "mtllib model.mtl\nusemtl glow\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n\0"
                            "newmtl glow\nKd 1 1 0\nKe 0.1 0.1 0.1\nillum 0\n")
+    # Texture maps of every kind with their options; the harness gives each named map a
+    # fixture texture rather than reading the file.
+    quad = ("mtllib model.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 4 0\nvt 4 4\nvt 0 4\n"
+            "vn 0 0 1\nusemtl maps\nf 1/1/1 2/2/1 3/3/1\nusemtl bumpy\nf 1/1/1 3/3/1 4/4/1\n"
+            "usemtl maps\nf 1//1 3//1 4//1\n")
+    write("obj", "texture_maps", quad + "\0" +
+          "newmtl maps\nKd 1 1 1\nKs 0.5 0.5 0.5\nNs 20\nKe 0.2 0.2 0.2\nd 0.75\n"
+          "map_Kd -clamp on -s 2 2 1 -o 0.5 0.5 0 diffuse.png\nmap_Ks -mm 0 1 spec.jpg\n"
+          "map_Ke -blendu off -blendv on emission map.bmp\nmap_d -imfchan r alpha.png\nnorm normal.png\n"
+          "newmtl bumpy\nKd 0.5 0.5 0.5\nbump -bm 2.5 -texres 64 bump.png\n")
+    write("obj", "bump_variants", quad.replace("usemtl bumpy", "usemtl other") + "\0" +
+          "newmtl maps\nmap_Bump -bm -1 -boost 2 -cc on height.png\nmap_Kn -type sphere n.png\n"
+          "newmtl other\nmap_bump -t 0.1 0.1 -bm 1e-3 /absolute/bump.png\nmap_Kd ../up/a folder/with spaces.png   \n")
+    write("obj", "map_errors", quad + "\0" + "newmtl maps\nbump -bm\n")
+    write("obj", "map_unknown_option", quad + "\0" + "newmtl maps\nmap_Kd -sharpen 2 x.png\n")
+    write("obj", "map_no_file", quad + "\0" + "newmtl maps\nmap_d -bm 1\n")
     copy("obj", "meshes/cube.obj", "meshes/tetra.obj", "cli/tetra.obj", "cli/bad_face.obj",
          "scenes/models/two_parts.obj")
 
@@ -219,6 +235,79 @@ def scene_seeds():
                             '"height": 16}, "objects": [{"cube": {}}], "lights": [{"type": "point", '
                             '"position": [1, 1, 1], "attenuation": "none"}]}')
     write("scene", "empty", "{}")
+    # Texture maps: the fixtures of fuzz_scene.cpp's scratch folder (tex.png 4x4, odd.png 3x5,
+    # textured.obj whose MTL names every kind of map).
+    maps = {"diffuse_map": "tex.png", "specular_map": "odd.png", "emission_map": "tex.png",
+            "alpha_map": "odd.png", "normal_map": "tex.png", "bump_map": "odd.png", "bump_scale": -2.5}
+    write("scene", "texture_maps", json.dumps({
+        "image": {"width": 32, "height": 24, "gamma": "srgb"},
+        "lights": [{"type": "point", "position": [1, 2, 3]}],
+        "materials": {
+            "all": dict(maps, diffuse=[1, 1, 1, 0.5], specular=[0.5, 0.5, 0.5], shininess=16,
+                        emission=[0.1, 0, 0], texture_filter="trilinear", texture_wrap="mirror"),
+            "nearest": {"diffuse_map": "tex.png", "texture_filter": "nearest", "texture_wrap": "clamp"},
+            "linear": {"bump_map": "tex.png", "bump_scale": 1000, "texture_filter": "linear",
+                       "texture_wrap": "repeat"}},
+        "objects": [{"plane": {"size": [3, 3]}, "material": "all"},
+                    {"sphere": {"radius": 0.5}, "material": "nearest", "transform": {"translate": [1, 0, 0]}},
+                    {"torus": {}, "material": "linear"},
+                    {"mesh": "textured.obj"},
+                    {"mesh": "textured.obj", "material": {"normal_map": "odd.png"}}]}, indent=1))
+    # Area lights (rectangle and disc), global illumination, anti-aliasing and SSAO.
+    write("scene", "area_lights", json.dumps({
+        "image": {"width": 24, "height": 18},
+        "shading": {"energy_conserving": True, "reflection": "phong"},
+        "lights": [{"type": "area", "shape": "rectangle", "position": [0, 2, 0], "half_u": [0.5, 0, 0],
+                    "half_v": [0, 0, 0.5], "diffuse": [2, 2, 2], "specular": [1, 1, 1], "ambient": [0.1, 0.1, 0.1],
+                    "attenuation": {"inverse_square": 2}, "samples": [3, 5], "seed": 7},
+                   {"type": "area", "shape": "disc", "position": [1, 1, 1], "normal": [-1, -1, -1],
+                    "radius": 0.25, "samples": 4, "attenuation": [1, 0.5, 0.25]},
+                   {"type": "area", "position": [0, 0, 3], "half_u": [1, 0, 0], "half_v": [0.5, 1, 0],
+                    "samples": 64}],
+        "materials": {"shiny": {"specular": [0.8, 0.8, 0.8], "shininess": 128}},
+        "objects": [{"sphere": {}, "material": "shiny"}, {"plane": {}, "transform": {"translate": [0, -1, 0]}}]},
+        indent=1))
+    write("scene", "global_illumination", json.dumps({
+        "image": {"width": 24, "height": 18},
+        "ambient": [0, 0, 0],
+        "global_illumination": {"enabled": True, "vpl_count": 64, "clamp": 0.1, "bounce": True, "seed": 3},
+        "lights": [{"type": "directional", "direction": [0, -1, 0]}],
+        "objects": [{"cube": {}, "material": {"emission": [4, 2, 1]}, "transform": {"scale": 0.3}},
+                    {"plane": {"size": [4, 4]}, "transform": {"translate": [0, -0.5, 0]}}]}, indent=1))
+    write("scene", "gi_off", '{"global_illumination": {"enabled": false, "vpl_count": 4096}, '
+                             '"objects": [{"sphere": {}, "material": {"emission": [1, 1, 1]}}]}')
+    write("scene", "antialiasing_ssao", json.dumps({
+        "image": {"width": 24, "height": 18, "samples": 16, "sample_pattern": "ordered", "filter": "tent",
+                  "ssao": {"enabled": True, "radius": 0.3, "samples": 256, "strength": 16, "blur": False}},
+        "shading": {"energy_conserving": False, "mode": "gouraud"},
+        "lights": [{"type": "spot", "position": [0, 3, 3], "direction": [0, -1, -1], "cutoff": 40}],
+        "objects": [{"cube": {}}, {"plane": {"size": [5, 5]}, "transform": {"translate": [0, -0.5, 0]}}]},
+        indent=1))
+    write("scene", "ssao_defaults", '{"image": {"samples": 4, "sample_pattern": "rotated", "filter": "box", '
+                                    '"ssao": {}}, "objects": [{"torus": {}}, {"cube": {"size": 0.5}}]}')
+    # Many area-light samples and VPLs: the harness lowers them before rendering.
+    write("scene", "heavy_lighting", json.dumps({
+        "image": {"samples": 16},
+        "global_illumination": {"vpl_count": 4096, "bounce": True},
+        "ambient": [0, 0, 0],
+        "lights": [{"type": "area", "position": [0, 2, 0], "half_u": [1, 0, 0], "half_v": [0, 0, 1],
+                    "samples": 64}] * 4,
+        "objects": [{"sphere": {}, "material": {"emission": [1, 1, 1]}}, {"plane": {}}]}))
+    # Files the texture and mesh readers must refuse at once, neither blocking (a FIFO
+    # with no writer) nor reading without end (/dev/zero): special files named directly,
+    # and the fixtures fifo.*, zero.* (symlinks to /dev/zero), dir.png, empty.png.
+    for name, path in (("dev_zero", "/dev/zero"), ("dev_null", "/dev/null"), ("dev_urandom", "/dev/urandom"),
+                       ("proc_self_mem", "/proc/self/mem"), ("proc_self_maps", "/proc/self/maps"),
+                       ("root_dir", "/"), ("fifo", "fifo.png"), ("zero_symlink", "zero.png"),
+                       ("directory", "dir.png"), ("empty_file", "empty.png"), ("not_an_image", "not_an_image.png"),
+                       ("missing", "missing.png")):
+        write("scene", "texture_" + name, json.dumps(
+            {"objects": [{"plane": {}, "material": {"diffuse_map": path}}]}))
+    for name, path in (("dev_zero", "/dev/zero"), ("proc_self_mem", "/proc/self/mem"), ("fifo", "fifo.obj"),
+                       ("zero_symlink", "zero.obj"), ("directory", "/dev")):
+        write("scene", "mesh_" + name, json.dumps({"objects": [{"mesh": path}]}))
+    write("scene", "outside_paths", json.dumps(
+        {"objects": [{"mesh": "../tetra.obj"}, {"plane": {}, "material": {"bump_map": "/etc/hostname"}}]}))
     copy("scene", "scenes/full.json", "scenes/bad_cutoff.json", "cli/spheres.json", "cli/broken.json",
          "cli/huge.json")
 
@@ -281,20 +370,133 @@ def gl_seeds():
         tri += bytes([33]) + f(F0) + f(F0) + f(F1)  # glNormal3f(0, 0, 1)
         tri += bytes([25]) + f(x) + f(y) + f(F0)    # glVertex3f
     tri += bytes([24])  # glEnd
-    lit = bytes([0, 0, 0, 0]) + bytes([0, 0, 1, 0])  # glEnable(table[0]), glEnable(table[1])
+    def enum(name):  # an enum argument: a table entry, by its index in kEnums
+        return bytes([0]) + struct.pack("<H", gl_enum_index(name))
+
+    lit = bytes([0]) + enum("GL_LIGHTING") + bytes([0]) + enum("GL_LIGHT0")  # glEnable
     write("gl", "triangle", header + tri + bytes([86]))
-    write("gl", "lit_triangle", header + lit + bytes([21, 0, 2, 0]) + tri + bytes([86, 83, 0, 0, 0, 0, 8, 8, 0, 0, 0, 1]))
+    # glShadeModel(GL_SMOOTH), the triangle, glReadPixels(0, 0, 8, 8, GL_RGBA, GL_FLOAT)
+    write("gl", "lit_triangle", header + lit + bytes([21]) + enum("GL_SMOOTH") + tri +
+          bytes([86, 83, 0, 0, 8, 8]) + enum("GL_RGBA") + bytes([1]))
     quad = bytes([93, 0, F_HALF, 12, 12])  # gluSphere(0.5, 12, 12)
     write("gl", "sphere_bytes", bytes([1, 0, 1, 31, 31]) + quad + bytes([86]))
     lists = bytes([51, 2, 52, 1, 1]) + tri + bytes([53, 54, 1, 55, 2, 1, 1, 86])
     write("gl", "display_list", header + lists)
     arrays = bytes([43, 0, 0, 36]) + struct.pack("<9f", -1, -1, 0, 1, -1, 0, 0, 1, 0)
-    arrays += bytes([41, 0, 0, 44, 3, 3, 12, 0])  # glEnableClientState(VERTEX), glVertexPointer(3, ?, 12)
+    arrays += bytes([41, 0, 0, 44, 3]) + enum("GL_FLOAT") + bytes([12, 0])  # glEnableClientState(VERTEX), glVertexPointer(3, GL_FLOAT, 12)
     arrays += bytes([48, 4, 0, 0, 3])  # glDrawArrays(GL_TRIANGLES, 0, 3)
     write("gl", "vertex_arrays", header + arrays + bytes([86]))
     hostile = header + bytes([22, 4]) + bytes([25, 23, 23, 23, 25, 21, 2, 0, 25, 19, 20, 0, 24])
     hostile += bytes([70, 26, 26, 24, 24, 29, 0x80 + 0, 0, 0, 0, 86])
     write("gl", "hostile_values", hostile)
+    texture_seeds_gl(header, tri)
+
+
+def gl_enum_index(name):
+    """Index of a GL enum in the interpreter's kEnums table (every #define of gl.h,
+    glu.h and osmesa.h with a hex value, in that order, as tests/fuzz/CMakeLists.txt
+    collects them)."""
+    import re
+    values = []
+    for h in ("gl.h", "glu.h", "osmesa.h"):
+        for line in open(os.path.join(ROOT, "include", "GL", h)):
+            m = re.match(r"#define ((?:GL|GLU|OSMESA)_[A-Za-z0-9_]+)[ \t]+0x[0-9A-Fa-f]+", line)
+            if m:
+                values.append(m.group(1))
+    return values.index(name)
+
+
+def texture_seeds_gl(header, tri):
+    F0, F1, FM1, F2 = 0, 2, 3, 5  # kFloats indices: 0, 1, -1, 2
+    RGBA, RGB, LUMINANCE_ALPHA, BGRA = 8, 6, 5, 9  # kPixelFormats
+    UBYTE, USHORT, FLOAT = 0, 2, 6  # kPixelTypes
+    I_RGBA, I_RGB, I_LUMINANCE, I_ALPHA8 = 9, 8, 5, 10  # kInternalFormats
+    MIN, MAG, WRAP_S, WRAP_T = 0, 1, 2, 3  # kTexParameterNames
+    NEAREST, LINEAR, LINEAR_MIPMAP_LINEAR, REPEAT, CLAMP_TO_EDGE, MIRRORED = 0, 1, 5, 6, 8, 9
+    MODULATE, DECAL, REPLACE = 160, 161, 163  # texture_int bytes for kTexEnvModes
+    side = {0: 0, 1: 1, 2: 2, 4: 3, 8: 4, 16: 5, 32: 6, 64: 7}  # pixel_side bytes
+
+    def fill(at, data):  # pixel contents
+        return bytes([112]) + struct.pack("<H", at) + bytes([len(data)]) + data
+
+    def image(level, w, h, ifmt=I_RGBA, fmt=RGBA, typ=UBYTE, src=0):
+        return bytes([102, 0, level, ifmt, side[w], side[h], 0, fmt, typ, src])
+
+    def param(pname, value):  # glTexParameteri
+        return bytes([105, 0, pname, 1, value])
+
+    def env(mode):  # glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, mode)
+        return bytes([107, 0, 1, 1, mode])
+
+    def quad(st):  # glBegin(GL_QUADS), four glTexCoord2f + glVertex2f
+        out = bytes([114, 7])
+        for (s_, t), (x, y) in zip(st, ((FM1, FM1), (F1, FM1), (F1, F1), (FM1, F1))):
+            out += bytes([s_, t, x, y])
+        return out
+
+    checker = bytes([255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 128, 255, 255, 255, 0] * 4)
+    setup = bytes([96, 4, 97, 0, 0]) + fill(0, checker)  # glGenTextures(4), bind the first
+    unit = ((F0, F0), (F1, F0), (F1, F1), (F0, F1))
+    beyond = ((FM1, FM1), (F2, FM1), (F2, F2), (FM1, F2))
+
+    # A 4x4 RGBA texture, linear filtering, modulated over a lit quad.
+    write("gl", "textured_quad", header + setup + image(0, 4, 4) + param(MIN, LINEAR) + param(MAG, NEAREST) +
+          bytes([100]) + env(MODULATE) + quad(unit) + bytes([86]))
+    # A full mipmap chain (4x4, 2x2, 1x1) with the default trilinear filter, texture
+    # coordinates beyond [0, 1] with each wrap mode, and hostile coordinates.
+    mip = header + setup + image(0, 4, 4) + image(1, 2, 2, src=3) + image(2, 1, 1, src=5)
+    mip += param(MIN, LINEAR_MIPMAP_LINEAR) + bytes([100]) + env(REPLACE)
+    for wrap in (REPEAT, CLAMP_TO_EDGE, MIRRORED):
+        mip += param(WRAP_S, wrap) + param(WRAP_T, wrap) + quad(beyond)
+    mip += quad(((21, 23), (23, 23), (19, 20), (17, 18))) + bytes([86])  # inf, NaN, FLT_MAX, 1e30
+    write("gl", "mipmapped_wraps", mip)
+    # Texture state and a textured triangle compiled into a display list, called twice,
+    # then the texture deleted and the list called again.
+    lst = header + setup + bytes([52, 1, 1]) + bytes([97, 0, 1]) + image(0, 2, 2, ifmt=I_LUMINANCE)
+    lst += param(MIN, NEAREST) + env(DECAL) + bytes([100]) + bytes([39, F0, F0]) + tri + bytes([53])
+    lst += bytes([54, 1, 65, 4, 0, 0, 54, 1, 98, 4, 54, 1, 86])
+    write("gl", "display_list_texture", lst)
+    # Sub-images through the unpack state: row length, skipped rows and pixels,
+    # alignment, swapped bytes; 16-bit and float sources, BGRA and luminance-alpha.
+    sub = header + setup + image(0, 8, 8, ifmt=I_RGB, fmt=BGRA, typ=USHORT) + param(MIN, LINEAR)
+    sub += bytes([113, 2, 64 + 12, 113, 3, 64 + 1, 113, 4, 64 + 2, 113, 5, 2, 113, 0, 1])
+    sub += bytes([104, 0, 0, 4 + 2, 4 + 1, 4, 3, LUMINANCE_ALPHA, FLOAT, 1])
+    sub += bytes([104, 0, 0, 4 + 7, 4 + 7, 2, 2, RGBA, UBYTE, 0])  # beyond the level: refused
+    sub += bytes([104, 0, 3, 4, 4, 1, 1, RGBA, UBYTE, 0])  # an unspecified level: refused
+    sub += bytes([100]) + quad(unit) + bytes([86])
+    write("gl", "sub_image_unpack", sub)
+    # Images without pixels, sizes the GL refuses, and an 8192 x 1 texture.
+    null = header + bytes([96, 2, 97, 0, 0])
+    null += bytes([103, 0, 0, I_RGBA, 3, 3, 0, RGBA, UBYTE])  # 4x4, undefined contents
+    null += bytes([103, 0, 0, I_ALPHA8, 11, 11, 0, RGBA, UBYTE])  # 8192 x 8192: GL_OUT_OF_MEMORY
+    null += bytes([103, 0, 0, I_RGBA, 14, 1, 0, RGBA, UBYTE])  # 16384 x 1: beyond GL_MAX_TEXTURE_SIZE
+    null += bytes([103, 0, 0, I_RGBA, 12, 2, 0, RGBA, UBYTE])  # 3 x 2: not a power of two
+    null += bytes([103, 0, 15, I_RGBA, 1, 1, 0, RGBA, UBYTE])  # level 15
+    null += bytes([103, 0, 0, I_RGBA, 11, 1, 224, 1, RGBA, UBYTE])  # border 1
+    null += bytes([103, 0, 0, I_RGBA, 11, 1, 0, RGBA, UBYTE]) + param(MIN, LINEAR)  # 8192 x 1
+    null += bytes([100]) + quad(beyond) + bytes([86])
+    write("gl", "null_images", null)
+    # Queries: parameters, level parameters, the environment, bindings and names.
+    q = header + setup + image(0, 4, 4) + bytes([108, 0, 1, 1]) + bytes([2, 4] * 16) + bytes([0])
+    for pname in range(7):
+        q += bytes([109, 0, pname])
+    for level in (0, 1, 14, 15):
+        for pname in range(5):
+            q += bytes([110, 0, level, pname])
+    q += bytes([111, 0, 1, 111, 0, 0, 1, 99, 0, 99, 1, 99, 200])
+    q += bytes([5, 0]) + struct.pack("<H", gl_enum_index("GL_TEXTURE_BINDING_2D")) + bytes([86])
+    write("gl", "texture_queries", q)
+    # A textured sphere (gluQuadricTexture) and textured vertex arrays.
+    sph = bytes([1, 0, 1, 31, 31]) + setup + image(0, 4, 4) + param(MIN, LINEAR) + bytes([100, 92, 3, 1])
+    sph += bytes([93, 0, 4, 12, 12])
+    coords = struct.pack("<6f", 0, 0, 1, 0, 0, 1) + struct.pack("<9f", -1, -1, 0, 1, -1, 0, 0, 1, 0)
+    sph += bytes([43, 0, 0, len(coords)]) + coords
+    sph += bytes([41, 0, 0, 41, 0, 4])  # glEnableClientState(GL_VERTEX_ARRAY), (GL_TEXTURE_COORD_ARRAY)
+    fl = struct.pack("<H", gl_enum_index("GL_FLOAT"))
+    sph += bytes([47, 2, 0]) + fl + bytes([8, 0])  # glTexCoordPointer(2, GL_FLOAT, 8, arrays)
+    sph += bytes([44, 3, 0]) + fl + bytes([12, 24])  # glVertexPointer(3, GL_FLOAT, 12, arrays + 24)
+    sph += bytes([48, 4, 0, 0, 3, 86])
+    write("gl", "textured_sphere_arrays", sph)
 
 
 if __name__ == "__main__":
