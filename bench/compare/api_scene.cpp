@@ -1,12 +1,20 @@
 #include "api_scene.hpp"
 
 #include <cstring>
+#include <variant>
 
 namespace compare {
 
 ApiScene::ApiScene(const BenchScene& scene, int threads) {
   scene_.camera = scene.camera;
   scene_.lights = scene.lights;
+  for (int i = 0; i < scene.shadow_lights && i < static_cast<int>(scene_.lights.size()); ++i)
+    std::visit(
+        [&](auto& l) {
+          l.shadow.enabled = true;
+          l.shadow.resolution = scene.shadow_resolution;
+        },
+        scene_.lights[static_cast<std::size_t>(i)]);
   scene_.ambient = scene.ambient;
   for (const Instance& instance : scene.instances) {
     softlight::Object o;
@@ -30,6 +38,7 @@ ApiScene::ApiScene(const BenchScene& scene, int threads) {
   options_.background = scene.background;
   options_.gamma = softlight::Gamma::kLinear;
   options_.format = softlight::PixelFormat::kRgba8;
+  options_.ssao.enabled = scene.ssao;
 }
 
 void ApiScene::frame() { last_ = softlight::render(scene_, options_); }

@@ -68,6 +68,9 @@ struct Case {
   double goal_ms = 0;            // softlight median at most this
   double goal_ratio = 0;         // llvmpipe / softlight at least this
   std::string same_as;           // a case with identical content whose figures it shows
+  int shadow_lights = 0;         // effects (C++ API only): lights casting shadows
+  int shadow_resolution = 2048;
+  bool ssao = false;
 };
 
 std::vector<Case> all_cases() {
@@ -88,6 +91,15 @@ std::vector<Case> all_cases() {
   c.push_back({"S8-720p", "S8", "S1 at 1280 x 720", Content::kFill, true, 8, 1280, 720, true, {}, "grows with pixels", 0, 0, ""});
   c.push_back({"S8-1080p", "S8", "S1 at 1920 x 1080", Content::kFill, true, 8, 1920, 1080, true, {}, "grows with pixels", 0, 0, "S1"});
   c.push_back({"S8-2160p", "S8", "S1 at 3840 x 2160", Content::kFill, true, 8, 3840, 2160, true, {}, "grows with pixels", 0, 0, ""});
+  // Effects beyond fixed-function GL: the C++ API only, their cost against S4 (C++ API).
+  c.push_back({"S9-0", "S9", grid + ", per-pixel, no shadows (S4 through the C++ API)", Content::kGrid, true, 8, 1920,
+               1080, false, {0}, "cost reported", 0, 0, ""});
+  c.push_back({"S9-1", "S9", grid + ", per-pixel, the sun's shadow (one 2048^2 map)", Content::kGrid, true, 8, 1920,
+               1080, false, {0}, "cost reported", 0, 0, "", 1, 2048});
+  c.push_back({"S9-8", "S9", grid + ", per-pixel, shadows from all 8 lights (1024^2; cubes for point lights)",
+               Content::kGrid, true, 8, 1920, 1080, false, {0}, "cost reported", 0, 0, "", 8, 1024});
+  c.push_back({"S10", "S10", grid + ", per-pixel, SSAO (16 samples, blur)", Content::kGrid, true, 8, 1920, 1080, false,
+               {0}, "cost reported", 0, 0, "", 0, 2048, true});
   return c;
 }
 
@@ -279,7 +291,13 @@ bool selected(const Options& o, const Case& c) {
          std::find(o.only.begin(), o.only.end(), c.group) != o.only.end();
 }
 
-BenchScene scene_of(const Case& c) { return make_scene(c.content, c.per_pixel, c.lights, c.width, c.height); }
+BenchScene scene_of(const Case& c) {
+  BenchScene s = make_scene(c.content, c.per_pixel, c.lights, c.width, c.height);
+  s.shadow_lights = c.shadow_lights;
+  s.shadow_resolution = c.shadow_resolution;
+  s.ssao = c.ssao;
+  return s;
+}
 
 // ---------------------------------------------------------------------------------
 // Child runs for peak memory.

@@ -39,6 +39,11 @@ struct BenchScene {
   std::vector<softlight::Light> lights;
   std::vector<std::shared_ptr<const softlight::Mesh>> meshes;
   std::vector<Instance> instances;
+  // Effects, C++ API only (no fixed-function GL equivalent): shadow maps from the first
+  // `shadow_lights` lights, and screen-space ambient occlusion.
+  int shadow_lights = 0;
+  int shadow_resolution = 2048;
+  bool ssao = false;
 
   std::size_t triangles() const;       // drawn per frame
   std::size_t drawn_vertices() const;  // vertices submitted per frame
