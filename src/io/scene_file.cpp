@@ -942,7 +942,7 @@ class Reader {
     if (doc_.key(*shape) == "mesh") {
       parts = load_mesh(*shape, normals);
     } else {
-      parts.push_back({make_shape(*shape, normals), Material{}});
+      parts.push_back({make_shape(*shape, normals), Material{}, MaterialMaps{}});
     }
     if (scene.objects.size() + parts.size() > kMaxSceneDraws)
       fail(v, "the scene would have more than " + std::to_string(kMaxSceneDraws) +
@@ -1123,7 +1123,7 @@ class Reader {
     }
     apply_normals(mesh, normals);
     auto shared = std::make_shared<const Mesh>(std::move(mesh));
-    cache_.emplace(key, std::vector<Part>{{shared, Material{}}});
+    cache_.emplace(key, std::vector<Part>{{shared, Material{}, MaterialMaps{}}});
     return shared;
   }
 
