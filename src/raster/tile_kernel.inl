@@ -335,13 +335,15 @@ void make_planes(const Record& r, int ox, int oy, const int* offsets, int count,
 // out[a][j]. Each pixel's value is computed from its own coordinates, never carried
 // along the row, so it does not depend on where a run or a tile starts: images are the
 // same for every tile size.
-void eval_planes(const Planes& p, int x0, int y, int n, float* const* out) {
+// `count` < 0 evaluates every attribute of the planes, else only the first `count`.
+void eval_planes(const Planes& p, int x0, int y, int n, float* const* out, int count = -1) {
   const float cy = static_cast<float>(y) + 0.5f;
   float cx[kMaxTileSize], rq[kMaxTileSize];
   for (int j = 0; j < n; ++j) cx[j] = static_cast<float>(x0 + j) + 0.5f;
   const float q_row = p.q[1] * cy + p.q[2];
   for (int j = 0; j < n; ++j) rq[j] = 1.0f / (p.q[0] * cx[j] + q_row);
-  for (int a = 0; a < p.count; ++a) {
+  const int attributes = count < 0 ? p.count : count;
+  for (int a = 0; a < attributes; ++a) {
     const float f_row = p.f[a][1] * cy + p.f[a][2];
     const float fx = p.f[a][0];
     float* __restrict dst = out[a];
@@ -763,9 +765,7 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
           if (!s.lit && textured) {
             for (int a = 0; a < 4; ++a) rows[a] = scratch[a];
             planes_of(r, lay.unlit, 6);
-            planes.count = 4;
-            eval_planes(planes, start + bx, py + by, n, rows);
-            planes.count = 6;
+            eval_planes(planes, start + bx, py + by, n, rows, 4);  // the colour; uv below
             float* prim[4] = {scratch[0], scratch[1], scratch[2], scratch[3]};
             float* spec[3] = {zero_spec[0], zero_spec[1], zero_spec[2]};
             texture_run(s, Vec3{}, 4, start, py, n, prim, spec, out);
@@ -794,9 +794,7 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
             } else {
               for (int a = 0; a < 7; ++a) rows[a] = scratch[a];
               planes_of(r, back ? lay.gouraud_back : lay.gouraud_front, textured ? 9 : 7);
-              planes.count = 7;
-              eval_planes(planes, start + bx, py + by, n, rows);
-              planes.count = textured ? 9 : 7;
+              eval_planes(planes, start + bx, py + by, n, rows, 7);  // the colours; uv below
             }
             if (job.ambient_occlusion && s.lit && job.output != RenderOutput::kDiffuse &&
                 job.output != RenderOutput::kSpecular) {

@@ -196,6 +196,18 @@ std::vector<SpotLight> virtual_point_lights(const Scene& scene, std::span<const 
 }
 
 std::vector<Light> lights_to_render(const Scene& scene) {
+  // Counted before anything is expanded, so an oversized request allocates nothing.
+  std::size_t expanded = 0;
+  for (const Light& l : scene.lights) {
+    const auto* area = std::get_if<AreaLight>(&l);
+    expanded += area ? std::size_t(std::max(area->samples_u, 1)) * std::size_t(std::max(area->samples_v, 1)) : 1;
+  }
+  const GlobalIllumination& gi = scene.global_illumination;
+  if (gi.enabled) expanded += std::size_t(std::max(gi.vpl_count, 0)) * (gi.bounce ? 2 : 1);
+  if (expanded > kMaxRenderLights)
+    throw LimitError("the scene has " + std::to_string(expanded) +
+                     " lights once area lights are sampled and global illumination is added; at most " +
+                     std::to_string(kMaxRenderLights) + " are rendered");
   std::vector<Light> lights = expand_area_lights(scene.lights);
   const std::vector<SpotLight> vpls = virtual_point_lights(scene, lights);
   lights.insert(lights.end(), vpls.begin(), vpls.end());

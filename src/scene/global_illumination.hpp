@@ -15,7 +15,8 @@ namespace softlight {
 // InputError for settings outside their ranges.
 std::vector<SpotLight> virtual_point_lights(const Scene& scene, std::span<const Light> direct_lights);
 
-// expand_area_lights(scene.lights) followed by virtual_point_lights().
+// expand_area_lights(scene.lights) followed by virtual_point_lights(). Throws LimitError,
+// before expanding anything, when that would give more than kMaxRenderLights lights.
 std::vector<Light> lights_to_render(const Scene& scene);
 
 }  // namespace softlight

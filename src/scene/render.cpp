@@ -198,18 +198,6 @@ Image render(const Scene& scene, const RenderOptions& options) {
     if (!object.mesh) throw InputError("scene object has no mesh");
     object.mesh->validate();
   }
-  std::size_t expanded = 0;
-  for (const Light& l : scene.lights)
-    expanded += std::holds_alternative<AreaLight>(l)
-                    ? std::size_t(std::max(std::get<AreaLight>(l).samples_u, 1)) *
-                          std::size_t(std::max(std::get<AreaLight>(l).samples_v, 1))
-                    : 1;
-  if (scene.global_illumination.enabled)
-    expanded += std::size_t(std::max(scene.global_illumination.vpl_count, 0)) * (scene.global_illumination.bounce ? 2 : 1);
-  if (expanded > kMaxRenderLights)
-    throw LimitError("the scene has " + std::to_string(expanded) +
-                     " lights once area lights are sampled and global illumination is added; at most " +
-                     std::to_string(kMaxRenderLights) + " are rendered");
   const std::vector<Light> lights = lights_to_render(scene);
   for (const Light& l : lights) model.lights.push_back(to_eye_light(l, eye_from_world));
 

@@ -15,6 +15,13 @@ namespace {
 // spreads its texels too thinly (at 90 degrees the field of view would be 180).
 constexpr float kMaxSpotMapCutoff = 60.0f;
 
+// Point lights, and spot lights too wide for one map, get a cube of six maps.
+bool needs_cube(const Light& l) {
+  if (std::holds_alternative<PointLight>(l)) return true;
+  const auto* spot = std::get_if<SpotLight>(&l);
+  return spot && spot->cutoff_degrees > kMaxSpotMapCutoff;
+}
+
 const Shadow& shadow_of(const Light& light) {
   return std::visit([](const auto& l) -> const Shadow& { return l.shadow; }, light);
 }
@@ -83,8 +90,7 @@ std::vector<std::unique_ptr<LightShadow>> render_shadow_maps(const std::vector<L
     const Shadow& s = shadow_of(l);
     if (!s.enabled) continue;
     validate_shadow(s);
-    const bool cube = std::holds_alternative<PointLight>(l) ||
-                      (std::holds_alternative<SpotLight>(l) && std::get<SpotLight>(l).cutoff_degrees > kMaxSpotMapCutoff);
+    const bool cube = needs_cube(l);
     bytes += std::uint64_t(s.resolution) * s.resolution * 4 * (cube ? 6 : 1);
   }
   if (bytes == 0) return out;
@@ -126,7 +132,7 @@ std::vector<std::unique_ptr<LightShadow>> render_shadow_maps(const std::vector<L
       const float dist = length(centre - position);
       const float far_plane = std::max(dist + radius, 1e-3f) * 1.01f;
       const float near_plane = std::max(far_plane * 1e-4f, (dist - radius) * 0.9f);
-      if (cutoff <= kMaxSpotMapCutoff) {
+      if (!needs_cube(l)) {
         // One perspective map over the cone (with a margin for the filter).
         const float fov = std::min(2.0f * cutoff + 4.0f, 179.0f);
         const Mat4 view = look_at(position, position + direction, up_for(direction));
