@@ -247,9 +247,72 @@ void maybe_flush(Context& c) {
 
 }  // namespace
 
+namespace {
+
+// Merges vertices of a retained block whose attributes are equal bit for bit into one,
+// returning for each recorded vertex the index of the one it became. Lighting and
+// every other per-vertex result is a function of the attributes and of state that is
+// constant over a block, so the merged geometry renders the same picture; but a
+// glDrawElements compiled into a list records every element it selects, so a mesh
+// whose vertices are shared by six triangles would otherwise be lit and transformed
+// six times per replay and stored six times over.
+std::vector<std::uint32_t> merge_equal_vertices(RetainedBlock& b) {
+  const std::size_t n = b.positions.size();
+  const bool normals = !b.normals.empty(), colors = !b.colors.empty(), texcoords = !b.texcoords.empty();
+  auto same = [&](std::size_t i, std::size_t j) {
+    return std::memcmp(&b.positions[i], &b.positions[j], sizeof(Vec4)) == 0 &&
+           (!normals || std::memcmp(&b.normals[i], &b.normals[j], sizeof(Vec3)) == 0) &&
+           (!colors || std::memcmp(&b.colors[i], &b.colors[j], sizeof(Vec4)) == 0) &&
+           (!texcoords || std::memcmp(&b.texcoords[i], &b.texcoords[j], sizeof(Vec2)) == 0);
+  };
+  auto hash = [&](std::size_t i) {
+    std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a over the attributes' bytes
+    auto mix = [&h](const void* p, std::size_t size) {
+      const auto* bytes = static_cast<const unsigned char*>(p);
+      for (std::size_t k = 0; k < size; ++k) h = (h ^ bytes[k]) * 0x100000001b3ull;
+    };
+    mix(&b.positions[i], sizeof(Vec4));
+    if (normals) mix(&b.normals[i], sizeof(Vec3));
+    if (colors) mix(&b.colors[i], sizeof(Vec4));
+    if (texcoords) mix(&b.texcoords[i], sizeof(Vec2));
+    return h ^ (h >> 29);
+  };
+  // Open addressing over a power-of-two table at most half full; slots hold the index
+  // of a kept vertex plus one.
+  std::size_t slots = 16;
+  while (slots < 2 * n) slots *= 2;
+  std::vector<std::uint32_t> table(slots, 0);
+  std::vector<std::uint32_t> remap(n);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t s = hash(i) & (slots - 1);
+    while (table[s] != 0 && !same(table[s] - 1, i)) s = (s + 1) & (slots - 1);
+    if (table[s] != 0) {
+      remap[i] = table[s] - 1;
+      continue;
+    }
+    // Keep vertex i at position `kept` (never past i, so moving it down loses nothing
+    // not yet read).
+    b.positions[kept] = b.positions[i];
+    if (normals) b.normals[kept] = b.normals[i];
+    if (colors) b.colors[kept] = b.colors[i];
+    if (texcoords) b.texcoords[kept] = b.texcoords[i];
+    table[s] = static_cast<std::uint32_t>(kept + 1);
+    remap[i] = static_cast<std::uint32_t>(kept++);
+  }
+  b.positions.resize(kept);
+  if (normals) b.normals.resize(kept);
+  if (colors) b.colors.resize(kept);
+  if (texcoords) b.texcoords.resize(kept);
+  return remap;
+}
+
+}  // namespace
+
 void assemble_retained(RetainedBlock& b) {
   const auto n = static_cast<std::uint32_t>(b.positions.size());
-  auto seq = [](std::uint32_t i) { return i; };
+  const std::vector<std::uint32_t> remap = merge_equal_vertices(b);
+  auto seq = [&remap](std::uint32_t i) { return remap[i]; };
   b.primitive = primitive_of(b.mode);
   b.indices.clear();
   b.flat_indices.clear();

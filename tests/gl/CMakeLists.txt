@@ -11,3 +11,7 @@ softlight_test(gl_test gl
   retained_lists_test.cpp
   texture_test.cpp)
 target_link_libraries(gl_test PRIVATE softlight::gl)
+
+# Internals of the GL front end that no entry point shows, linked from its objects.
+softlight_test(gl_internal_test gl retained_merge_test.cpp)
+target_sources(gl_internal_test PRIVATE $<TARGET_OBJECTS:softlight_gl_objects>)
