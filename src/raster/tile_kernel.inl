@@ -3,7 +3,10 @@
 // Compiled once per instruction set inside namespace SOFTLIGHT_ISA (tile_isa.cpp); the
 // pipeline picks one at run time. Loops over pixels are written for the vectorizer.
 
+#include <immintrin.h>
+
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -580,6 +583,38 @@ void occlude_primary(const TileJob& job, int x, int y, int n, Vec3 ambient, Vec3
     }
 }
 
+// Bit x of the result is set when ids[x] == id, for x in [x0, x1] (a row of a tile,
+// x1 < kTileStride = 64); every other bit is clear. Visible runs are then found with
+// bit scans instead of a pixel-by-pixel walk over the triangle's bounding box.
+static_assert(kTileStride == 64, "a tile row is one 64-bit mask");
+[[gnu::always_inline]] inline std::uint64_t pixels_won(const std::uint32_t* ids, std::uint32_t id, int x0, int x1) {
+  std::uint64_t mask = 0;
+#if defined(__AVX512F__)
+  const __m512i key = _mm512_set1_epi32(static_cast<int>(id));
+  for (int x = x0 & ~15; x <= x1; x += 16) {
+    const __m512i v = _mm512_loadu_si512(ids + x);
+    mask |= std::uint64_t{_mm512_cmpeq_epi32_mask(v, key)} << x;
+  }
+#elif defined(__AVX2__)
+  const __m256i key = _mm256_set1_epi32(static_cast<int>(id));
+  for (int x = x0 & ~7; x <= x1; x += 8) {
+    const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ids + x));
+    const int bits = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(v, key)));
+    mask |= std::uint64_t(static_cast<unsigned>(bits)) << x;
+  }
+#else
+  const __m128i key = _mm_set1_epi32(static_cast<int>(id));
+  for (int x = x0 & ~3; x <= x1; x += 4) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ids + x));
+    const int bits = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(v, key)));
+    mask |= std::uint64_t(static_cast<unsigned>(bits)) << x;
+  }
+#endif
+  const std::uint64_t below_x0 = (std::uint64_t{1} << x0) - 1;
+  const std::uint64_t through_x1 = x1 == 63 ? ~std::uint64_t{0} : (std::uint64_t{2} << x1) - 1;
+  return mask & through_x1 & ~below_x0;
+}
+
 }  // namespace
 
 void run_tile(const TileJob& job, int tile, TileScratch& ts) {
@@ -724,18 +759,13 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
       const int rx0 = std::max(r.min_x, x0) - x0, rx1 = std::min(r.max_x, x0 + w - 1) - x0;
       const int ry0 = std::max(r.min_y, y0) - y0, ry1 = std::min(r.max_y, y0 + h - 1) - y0;
       for (int py = ry0; py <= ry1; ++py) {
-        int px = rx0;
-        while (px <= rx1) {
-          const int i0 = py * kTileStride;
-          if (ts.id[i0 + px] != id) {
-            ++px;
-            continue;
-          }
-          int run_end = px + 1;
-          while (run_end <= rx1 && ts.id[i0 + run_end] == id) ++run_end;
-          const int n = run_end - px;
-          const int start = px;
-          px = run_end;
+        const int i0 = py * kTileStride;
+        std::uint64_t won = pixels_won(ts.id + i0, id, rx0, rx1);
+        while (won != 0) {
+          // The next run of pixels this triangle won in the row.
+          const int start = std::countr_zero(won);
+          const int n = std::countr_one(won >> start);
+          won &= n == 64 ? 0 : ~(((std::uint64_t{1} << n) - 1) << start);
           float(*out)[4] = ts.color + i0 + start;
 
           if (job.output == RenderOutput::kDepth) {
