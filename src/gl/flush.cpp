@@ -306,6 +306,26 @@ void glReadPixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, G
                         std::size_t(c.pack[4]) * group;
   const ColorTarget t = c.color_target();
   const bool depth_read = format == GL_DEPTH_COMPONENT;
+  // Reading the buffer in its own layout (the common glReadPixels of an RGBA8 buffer as
+  // GL_RGBA / GL_UNSIGNED_BYTE) copies rows: the general path below would convert each
+  // byte to a float and back, which gives the same byte (v / 255 * 255 rounds to v).
+  const bool same_layout =
+      (type == GL_UNSIGNED_BYTE && ((format == GL_RGBA && t.format == TargetFormat::kRgba8) ||
+                                    (format == GL_BGRA && t.format == TargetFormat::kBgra8) ||
+                                    (format == GL_RGB && t.format == TargetFormat::kRgb8) ||
+                                    (format == GL_BGR && t.format == TargetFormat::kBgr8))) ||
+      (type == GL_FLOAT && format == GL_RGBA && t.format == TargetFormat::kRgba32f);
+  if (same_layout) {
+    const long long x0 = std::max<long long>(x, 0), x1 = std::min<long long>(static_cast<long long>(x) + width, c.width);
+    for (int j = 0; j < height && x0 < x1; ++j) {
+      const long long wy = static_cast<long long>(y) + j;
+      if (wy < 0 || wy >= c.height) continue;
+      const std::uint8_t* src = t.data + t.row_stride * (c.height - 1 - wy) + std::size_t(x0) * group;
+      unsigned char* out = base + std::size_t(j) * row_bytes + std::size_t(x0 - x) * group;
+      std::memcpy(out, src, std::size_t(x1 - x0) * group);
+    }
+    return;
+  }
   for (int j = 0; j < height; ++j) {
     const long long wy = static_cast<long long>(y) + j;
     if (wy < 0 || wy >= c.height) continue;  // outside the buffer: left as it is

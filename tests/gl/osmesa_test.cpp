@@ -252,6 +252,61 @@ TEST(OSMesa, ReadPixelsPackState) {
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
+// glReadPixels of a buffer in its own layout copies rows; in any other it converts each
+// pixel. Both must give the bytes the buffer holds (every value 0..255 occurs), placed by
+// the pack state, with pixels outside the buffer left alone.
+TEST(OSMesa, ReadPixelsReturnsTheBufferBytesInEveryPath) {
+  const int w = 37, h = 9;  // odd sizes: rows not multiples of the alignment
+  for (GLenum buffer_format : {GLenum(OSMESA_RGBA), GLenum(OSMESA_BGRA), GLenum(OSMESA_RGB)}) {
+    GlContext gl(w, h, buffer_format);
+    const int bpp = buffer_format == OSMESA_RGB ? 3 : 4;
+    for (std::size_t i = 0; i < gl.buffer.size(); ++i) gl.buffer[i] = static_cast<std::uint8_t>(i * 7 + i / 5);
+    // Channel c of window pixel (x, y) as the buffer stores it (y up: row 0 at the bottom).
+    auto stored = [&](int x, int y, int c) -> int {
+      const std::uint8_t* p = gl.buffer.data() + (std::size_t(y) * w + x) * bpp;
+      if (c == 3) return bpp == 4 ? p[3] : 255;
+      return buffer_format == OSMESA_BGRA ? p[2 - c] : p[c];
+    };
+    struct Read {
+      GLenum format;
+      int components;
+      int order[4];  // buffer channel of each output component
+    };
+    for (const Read& read : {Read{GL_RGBA, 4, {0, 1, 2, 3}}, Read{GL_BGRA, 4, {2, 1, 0, 3}},
+                             Read{GL_RGB, 3, {0, 1, 2, 0}}, Read{GL_BGR, 3, {2, 1, 0, 0}}}) {
+      // A window partly outside the buffer, with row length, skips and alignment.
+      const int x = -2, y = 3, rw = w - 3, rh = h;  // columns -2..31, rows 3..11 (9..11 outside)
+      const int row_length = rw + 3, skip_rows = 1, skip_pixels = 2, alignment = 8;
+      glPixelStorei(GL_PACK_ROW_LENGTH, row_length);
+      glPixelStorei(GL_PACK_SKIP_ROWS, skip_rows);
+      glPixelStorei(GL_PACK_SKIP_PIXELS, skip_pixels);
+      glPixelStorei(GL_PACK_ALIGNMENT, alignment);
+      const std::size_t row_bytes = (std::size_t(row_length) * read.components + alignment - 1) / alignment * alignment;
+      std::vector<std::uint8_t> out(row_bytes * (rh + skip_rows + 1), 0xA5);
+      glReadPixels(x, y, rw, rh, read.format, GL_UNSIGNED_BYTE, out.data());
+      ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+      int checked = 0;
+      for (int j = 0; j < rh; ++j)
+        for (int i = 0; i < rw; ++i) {
+          const int wx = x + i, wy = y + j;
+          const std::uint8_t* o = out.data() + (j + skip_rows) * row_bytes + (i + skip_pixels) * read.components;
+          for (int k = 0; k < read.components; ++k) {
+            const bool inside = wx >= 0 && wx < w && wy >= 0 && wy < h;
+            const int expected = inside ? stored(wx, wy, read.order[k]) : 0xA5;
+            ASSERT_EQ(o[k], expected) << "buffer format " << buffer_format << ", read format " << read.format
+                                      << ", pixel " << wx << "," << wy << " component " << k;
+            checked += inside;
+          }
+        }
+      EXPECT_EQ(checked, (rw + x) * (h - y) * read.components);
+      // Bytes before the first row the skips address are not written.
+      EXPECT_EQ(out[0], 0xA5);
+    }
+    for (GLenum pname : {GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS}) glPixelStorei(pname, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  }
+}
+
 // Renders a lit sphere in a colour of its own; the same picture whatever else runs.
 std::vector<std::uint8_t> render_scene(int which) {
   const int w = 96, h = 72;
