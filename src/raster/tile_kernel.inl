@@ -70,44 +70,85 @@ template <DepthTest kFunc>
   return true;
 }
 
-// One row segment of a triangle's coverage: samples px0..px1 of row py. Branch-free
-// per pixel so that it vectorizes (int64 edge values, selects for the writes).
-template <DepthTest kFunc, bool kTest, bool kWrite>
-void cover_span(const Edges& e, const Record& r, float inv_area, float dz1, float dz2, int px0, int px1,
-                int py, float* __restrict depth, std::uint32_t* __restrict ids, std::uint32_t id) {
-  const std::int64_t sy = std::int64_t(py) * kOne + kHalf;
-  const std::int64_t sx0 = std::int64_t(px0) * kOne + kHalf;
-  const std::int64_t e0 = e.a[0] * sx0 + e.b[0] * sy + e.c[0];
-  const std::int64_t e1 = e.a[1] * sx0 + e.b[1] * sy + e.c[1];
-  const std::int64_t e2 = e.a[2] * sx0 + e.b[2] * sy + e.c[2];
-  const std::int64_t s0 = e.a[0] * kOne, s1 = e.a[1] * kOne, s2 = e.a[2] * kOne;
-  const int n = px1 - px0 + 1;
-  for (int j = 0; j < n; ++j) {
-    const std::int64_t f0 = e0 + s0 * j, f1 = e1 + s1 * j, f2 = e2 + s2 * j;
-    const bool inside = (f0 | f1 | f2) >= 0;
-    // Depth is affine in screen space. Written as z0 plus weighted differences, a plane
-    // of constant depth gives exactly that depth.
-    const float z = r.z[0] + (static_cast<float>(f1) * dz1 + static_cast<float>(f2) * dz2) * inv_area;
-    const float stored = depth[j];
-    const bool pass = inside && (!kTest || depth_passes<kFunc>(z, stored));
-    if constexpr (kWrite) depth[j] = pass ? z : stored;
-    ids[j] = pass ? id : ids[j];
+// A triangle's coverage and depth over the rows py0..py1, columns px0..px1 of the
+// tile at (x0, y0) (screen pixels; the ranges already clipped to the tile), in chunks
+// of 16 pixels aligned in the tile row, so every loop has a fixed trip count and
+// vectorizes without remainder; lanes outside [px0, px1] keep what they hold.
+// Branch-free per pixel (selects for the writes). T is the type the edge values are
+// evaluated in: int32 when every value over the chunks fits (small triangles, 16
+// lanes per AVX-512 register), else int64; the values, and so the picture, are the same.
+template <DepthTest kFunc, bool kTest, bool kWrite, class T>
+void cover_rows(const Edges& e, const Record& r, float inv_area, float dz1, float dz2, int px0, int px1, int py0,
+                int py1, int x0, int y0, float* __restrict depth, std::uint32_t* __restrict ids,
+                std::uint32_t id) {
+  const int lx0 = px0 - x0, lx1 = px1 - x0;
+  const T s0 = static_cast<T>(e.a[0] * kOne), s1 = static_cast<T>(e.a[1] * kOne), s2 = static_cast<T>(e.a[2] * kOne);
+  for (int py = py0; py <= py1; ++py) {
+    const std::int64_t sy = std::int64_t(py) * kOne + kHalf;
+    float* __restrict drow = depth + (py - y0) * kTileStride;
+    std::uint32_t* __restrict irow = ids + (py - y0) * kTileStride;
+    for (int cx = lx0 & ~15; cx <= lx1; cx += 16) {
+      const std::int64_t sx = std::int64_t(x0 + cx) * kOne + kHalf;
+      const T e0 = static_cast<T>(e.a[0] * sx + e.b[0] * sy + e.c[0]);
+      const T e1 = static_cast<T>(e.a[1] * sx + e.b[1] * sy + e.c[1]);
+      const T e2 = static_cast<T>(e.a[2] * sx + e.b[2] * sy + e.c[2]);
+      float* __restrict d = drow + cx;
+      std::uint32_t* __restrict id_out = irow + cx;
+      for (int j = 0; j < 16; ++j) {
+        const T f0 = e0 + s0 * j, f1 = e1 + s1 * j, f2 = e2 + s2 * j;
+        const int x = cx + j;
+        const bool inside = ((f0 | f1 | f2) >= 0) & (x >= lx0) & (x <= lx1);
+        // Depth is affine in screen space. Written as z0 plus weighted differences, a
+        // plane of constant depth gives exactly that depth.
+        const float z = r.z[0] + (static_cast<float>(f1) * dz1 + static_cast<float>(f2) * dz2) * inv_area;
+        const float stored = d[j];
+        const bool pass = inside & (!kTest || depth_passes<kFunc>(z, stored));
+        if constexpr (kWrite) d[j] = pass ? z : stored;
+        id_out[j] = pass ? id : id_out[j];
+      }
+    }
   }
 }
 
-template <DepthTest kFunc>
-void cover(const Edges& e, const Record& r, bool test, bool write, float inv_area, float dz1, float dz2,
-           int px0, int px1, int py, float* depth, std::uint32_t* ids, std::uint32_t id) {
-  if (!test)
-    cover_span<DepthTest::kAlways, false, false>(e, r, inv_area, dz1, dz2, px0, px1, py, depth, ids, id);
-  else if (write)
-    cover_span<kFunc, true, true>(e, r, inv_area, dz1, dz2, px0, px1, py, depth, ids, id);
-  else
-    cover_span<kFunc, true, false>(e, r, inv_area, dz1, dz2, px0, px1, py, depth, ids, id);
+// Whether every edge value over the chunks cover_rows evaluates (the 16-aligned
+// columns around px0..px1, rows py0..py1) lies within +-2^29, so that int32 holds the
+// values, their steps along a chunk and their sums. An affine function's extremes over
+// a rectangle are at its corners.
+bool fits_int32(const Edges& e, int px0, int px1, int py0, int py1, int x0) {
+  constexpr std::int64_t kLimit = std::int64_t{1} << 29;
+  const std::int64_t xs[2] = {std::int64_t(x0 + ((px0 - x0) & ~15)) * kOne + kHalf,
+                              std::int64_t(x0 + ((px1 - x0) | 15)) * kOne + kHalf};
+  const std::int64_t ys[2] = {std::int64_t(py0) * kOne + kHalf, std::int64_t(py1) * kOne + kHalf};
+  for (int k = 0; k < 3; ++k)
+    for (std::int64_t x : xs)
+      for (std::int64_t y : ys) {
+        const std::int64_t v = e.a[k] * x + e.b[k] * y + e.c[k];
+        if (v < -kLimit || v > kLimit) return false;
+      }
+  return true;
 }
 
-using CoverFn = void (*)(const Edges&, const Record&, bool, bool, float, float, float, int, int, int, float*,
-                         std::uint32_t*, std::uint32_t);
+template <DepthTest kFunc>
+void cover(const Edges& e, const Record& r, bool test, bool write, float inv_area, float dz1, float dz2, int px0,
+           int px1, int py0, int py1, int x0, int y0, float* depth, std::uint32_t* ids, std::uint32_t id) {
+  const bool small = fits_int32(e, px0, px1, py0, py1, x0);
+  auto run = [&]<class T>(T) {
+    if (!test)
+      cover_rows<DepthTest::kAlways, false, false, T>(e, r, inv_area, dz1, dz2, px0, px1, py0, py1, x0, y0, depth,
+                                                      ids, id);
+    else if (write)
+      cover_rows<kFunc, true, true, T>(e, r, inv_area, dz1, dz2, px0, px1, py0, py1, x0, y0, depth, ids, id);
+    else
+      cover_rows<kFunc, true, false, T>(e, r, inv_area, dz1, dz2, px0, px1, py0, py1, x0, y0, depth, ids, id);
+  };
+  if (small)
+    run(std::int32_t{});
+  else
+    run(std::int64_t{});
+}
+
+using CoverFn = void (*)(const Edges&, const Record&, bool, bool, float, float, float, int, int, int, int, int, int,
+                         float*, std::uint32_t*, std::uint32_t);
 
 CoverFn cover_for(DepthTest f) {
   switch (f) {
@@ -653,10 +694,7 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
       const Edges e = edges_of(r);
       const float inv_area = 1.0f / static_cast<float>(e.area);
       const float dz1 = r.z[1] - r.z[0], dz2 = r.z[2] - r.z[0];
-      for (int py = py0; py <= py1; ++py) {
-        const int i = (py - y0) * kTileStride + (px0 - x0);
-        cover_fn(e, r, test, write, inv_area, dz1, dz2, px0, px1, py, ts.depth + i, ts.id + i, id);
-      }
+      cover_fn(e, r, test, write, inv_area, dz1, dz2, px0, px1, py0, py1, x0, y0, ts.depth, ts.id, id);
     }
   }
 
