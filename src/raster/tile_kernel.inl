@@ -172,6 +172,38 @@ CoverFn cover_for(DepthTest f) {
   return cover<DepthTest::kAlways>;
 }
 
+// 8-bit channel values as floats: colours v * (1 / 255) and their sRGB decoding,
+// alpha v / 255 (tabulated once, computed as loading has always computed them).
+struct ByteToFloat {
+  float linear[256], srgb[256], alpha[256];
+  ByteToFloat() {
+    for (int v = 0; v < 256; ++v) {
+      linear[v] = static_cast<float>(v) * (1.0f / 255.0f);
+      srgb[v] = srgb_decode(linear[v]);
+      alpha[v] = static_cast<float>(v) / 255.0f;
+    }
+  }
+};
+
+const ByteToFloat& byte_to_float() {
+  static const ByteToFloat table;
+  return table;
+}
+
+// Row y of the tile from an 8-bit target: channel k of pixel x is byte
+// in[bpp * x + order[k]] (order[3] < 0: alpha 1), colour channels through `dec`,
+// alpha through `alpha`.
+void load_row8(const std::uint8_t* __restrict in, int bpp, const int (&order)[4], const float* __restrict dec,
+               const float* __restrict alpha, int w, float (*__restrict c)[4]) {
+  for (int x = 0; x < w; ++x) {
+    const std::uint8_t* p = in + bpp * x;
+    c[x][0] = dec[p[order[0]]];
+    c[x][1] = dec[p[order[1]]];
+    c[x][2] = dec[p[order[2]]];
+    c[x][3] = order[3] < 0 ? 1.0f : alpha[p[order[3]]];
+  }
+}
+
 void load_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts) {
   const ColorTarget& t = job.target;
   // The cleared rectangle in raster space (everything when clear_rect is empty).
@@ -179,62 +211,53 @@ void load_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts
   const bool whole = cr.width <= 0 || cr.height <= 0;
   const int cx0 = whole ? 0 : cr.x, cx1 = whole ? t.width : cr.x + cr.width;
   const int cy0 = whole ? 0 : t.height - (cr.y + cr.height), cy1 = whole ? t.height : t.height - cr.y;
-  auto dec = [&](std::uint8_t v) {
-    float f = static_cast<float>(v) * (1.0f / 255.0f);
-    return t.gamma == Gamma::kSrgb ? srgb_decode(f) : f;
-  };
+  // The tile columns [lx0, lx1) inside the cleared rectangle.
+  const int lx0 = std::clamp(cx0 - x0, 0, w), lx1 = std::clamp(cx1 - x0, lx0, w);
+  const ByteToFloat& table = byte_to_float();
+  const float* dec = t.gamma == Gamma::kSrgb ? table.srgb : table.linear;
+  int bpp = 4;
+  int order[4] = {0, 1, 2, 3};
+  switch (t.format) {
+    case TargetFormat::kRgba8: break;
+    case TargetFormat::kBgra8: order[0] = 2, order[2] = 0; break;
+    case TargetFormat::kArgb8: order[0] = 1, order[1] = 2, order[2] = 3, order[3] = 0; break;
+    case TargetFormat::kRgb8: bpp = 3, order[3] = -1; break;
+    case TargetFormat::kBgr8: bpp = 3, order[0] = 2, order[2] = 0, order[3] = -1; break;
+    case TargetFormat::kRgba32f: bpp = 16; break;
+  }
+  const float clear[4] = {job.clear_color_value.x, job.clear_color_value.y, job.clear_color_value.z,
+                          job.clear_color_value.w};
   for (int y = 0; y < h; ++y) {
-    const std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
-    const float* depth_row = job.depth + static_cast<std::size_t>(y0 + y) * t.width + x0;
+    const int i = y * kTileStride;
+    std::fill(ts.id + i, ts.id + i + w, kNoTriangle);
     const bool row_in = y0 + y >= cy0 && y0 + y < cy1;
-    for (int x = 0; x < w; ++x) {
-      const int i = y * kTileStride + x;
-      ts.id[i] = kNoTriangle;
-      const bool in_clear = row_in && x0 + x >= cx0 && x0 + x < cx1;
-      ts.depth[i] = job.clear_depth && in_clear ? job.clear_depth_value : depth_row[x];
-      float* c = ts.color[i];
-      if (job.clear_color && in_clear) {
-        c[0] = job.clear_color_value.x;
-        c[1] = job.clear_color_value.y;
-        c[2] = job.clear_color_value.z;
-        c[3] = job.clear_color_value.w;
-        continue;
-      }
+    // Cleared columns of this row: [a, b).
+    const int a = row_in ? lx0 : 0, b = row_in ? lx1 : 0;
+    const float* depth_row = job.depth + static_cast<std::size_t>(y0 + y) * t.width + x0;
+    float* __restrict depth = ts.depth + i;
+    if (job.clear_depth) {
+      for (int x = 0; x < w; ++x) depth[x] = x >= a && x < b ? job.clear_depth_value : depth_row[x];
+    } else {
+      std::memcpy(depth, depth_row, sizeof(float) * static_cast<std::size_t>(w));
+    }
+    float(*c)[4] = ts.color + i;
+    const bool all_cleared = job.clear_color && a == 0 && b == w;
+    if (!all_cleared) {
       // Loading undoes the store's encoding for 8-bit targets (exact for linear).
-      const int px = x0 + x;
-      switch (t.format) {
-        case TargetFormat::kRgba8: {
-          const std::uint8_t* p = row + 4 * px;
-          c[0] = dec(p[0]), c[1] = dec(p[1]), c[2] = dec(p[2]), c[3] = p[3] / 255.0f;
-          break;
-        }
-        case TargetFormat::kBgra8: {
-          const std::uint8_t* p = row + 4 * px;
-          c[0] = dec(p[2]), c[1] = dec(p[1]), c[2] = dec(p[0]), c[3] = p[3] / 255.0f;
-          break;
-        }
-        case TargetFormat::kArgb8: {
-          const std::uint8_t* p = row + 4 * px;
-          c[0] = dec(p[1]), c[1] = dec(p[2]), c[2] = dec(p[3]), c[3] = p[0] / 255.0f;
-          break;
-        }
-        case TargetFormat::kRgb8: {
-          const std::uint8_t* p = row + 3 * px;
-          c[0] = dec(p[0]), c[1] = dec(p[1]), c[2] = dec(p[2]), c[3] = 1.0f;
-          break;
-        }
-        case TargetFormat::kBgr8: {
-          const std::uint8_t* p = row + 3 * px;
-          c[0] = dec(p[2]), c[1] = dec(p[1]), c[2] = dec(p[0]), c[3] = 1.0f;
-          break;
-        }
-        case TargetFormat::kRgba32f: {
-          std::memcpy(c, row + 16 * px, 16);
-          if (t.gamma == Gamma::kSrgb)
-            for (int k = 0; k < 3; ++k) c[k] = srgb_decode(c[k]);
-          break;
-        }
+      const std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
+      if (t.format == TargetFormat::kRgba32f) {
+        std::memcpy(c, row + 16 * x0, 16 * static_cast<std::size_t>(w));
+        if (t.gamma == Gamma::kSrgb)
+          for (int x = 0; x < w; ++x)
+            for (int k = 0; k < 3; ++k) c[x][k] = srgb_decode(c[x][k]);
+      } else {
+        load_row8(row + bpp * x0, bpp, order, dec, table.alpha, w, c);
       }
+    }
+    if (job.clear_color) {
+      const int from = all_cleared ? 0 : a, to = all_cleared ? w : b;
+      for (int x = from; x < to; ++x)
+        for (int k = 0; k < 4; ++k) c[x][k] = clear[k];
     }
   }
 }

@@ -307,6 +307,52 @@ TEST(OSMesa, ReadPixelsReturnsTheBufferBytesInEveryPath) {
   }
 }
 
+// A frame without a clear loads the buffer into its tiles and stores it back: every
+// byte value of every format must survive where nothing is drawn, and a scissored clear
+// must change exactly its rectangle.
+TEST(OSMesa, FramesKeepEveryByteTheyDoNotDraw) {
+  const int w = 70, h = 67;  // more than one tile each way, with partial tiles
+  for (GLenum format : {GLenum(OSMESA_RGBA), GLenum(OSMESA_BGRA), GLenum(OSMESA_ARGB), GLenum(OSMESA_RGB),
+                        GLenum(OSMESA_BGR)}) {
+    GlContext gl(w, h, format);
+    const int bpp = format == OSMESA_RGB || format == OSMESA_BGR ? 3 : 4;
+    for (std::size_t i = 0; i < gl.buffer.size(); ++i) gl.buffer[i] = static_cast<std::uint8_t>(i * 13 + i / 7);
+    const std::vector<std::uint8_t> before = gl.buffer;
+    gl.pixel_projection();
+    glDisable(GL_DEPTH_TEST);
+    glColor3f(1, 1, 1);
+    glBegin(GL_TRIANGLES);  // covers pixel (1, 1) only
+    glVertex2f(1.2f, 1.2f);
+    glVertex2f(1.8f, 1.2f);
+    glVertex2f(1.5f, 1.8f);
+    glEnd();
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(40, 20, 5, 3);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    glFinish();
+    int changed = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const std::size_t at = (std::size_t(y) * w + x) * bpp;
+        const bool drawn = x == 1 && y == 1;
+        const bool cleared = x >= 40 && x < 45 && y >= 20 && y < 23;
+        for (int k = 0; k < bpp; ++k) {
+          if (drawn) {
+            continue;
+          } else if (cleared) {
+            ASSERT_EQ(gl.buffer[at + k], 0) << format << " at " << x << "," << y;
+          } else {
+            ASSERT_EQ(gl.buffer[at + k], before[at + k]) << format << " at " << x << "," << y << " byte " << k;
+          }
+        }
+        changed += std::memcmp(&gl.buffer[at], &before[at], bpp) != 0;
+      }
+    EXPECT_GE(changed, 1) << "the triangle drew nothing";
+  }
+}
+
 // Renders a lit sphere in a colour of its own; the same picture whatever else runs.
 std::vector<std::uint8_t> render_scene(int which) {
   const int w = 96, h = 72;
