@@ -571,6 +571,7 @@ struct Pipeline::Impl {
   std::vector<std::vector<std::uint8_t>> codes;   // per draw: clip outcodes, kNonFinite
   std::vector<Chunk> chunks;
   std::vector<std::vector<FlatColors>> flat_scratch;
+  std::vector<std::vector<std::uint8_t>> won_storage;  // per worker: TileScratch::won
 
   std::vector<TileState> tile_states;
   std::vector<ChunkView> chunk_views;
@@ -832,6 +833,14 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   job.clear_color_value = frame.clear_color_value;
   job.clear_depth_value = frame.clear_depth_value;
   job.clear_rect = frame.clear_rect;
+  // A tile visits at most every record of the frame once.
+  std::size_t records = 0;
+  for (const Chunk& ch : chunks) records += ch.records.size();
+  won_storage.resize(static_cast<std::size_t>(threads));
+  for (int t = 0; t < threads; ++t) {
+    if (won_storage[t].size() < records) won_storage[t].resize(records);
+    tile_scratch[t]->won = won_storage[t].data();
+  }
   const int tiles_y = (target.height + ctx.tile_size - 1) / ctx.tile_size;
   std::atomic<int> tiles_done{0};
   const int tile_count = ctx.tiles_x * tiles_y;

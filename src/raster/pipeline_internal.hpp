@@ -8,7 +8,6 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
 
 #include "lighting/lighting.hpp"
 #include "raster/frame.hpp"
@@ -112,6 +111,10 @@ struct TileScratch {
   float color[kTilePixels][4];
   ShadeScratch shade;
   std::uint16_t batch_pixel[ShadeScratch::kCapacity];
+  // Per triangle of the tile's traversal: whether it won a pixel (run_tile). Room for
+  // every record of the frame, provided by the pipeline (plain data here: no library
+  // templates are instantiated in the per-ISA kernels).
+  std::uint8_t* won = nullptr;
 };
 
 using TileFn = void (*)(const TileJob& job, int tile, TileScratch& scratch);

@@ -699,7 +699,12 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
     load_tile(job, x0, y0, w, h, ts);
   }
 
-  // Visibility: depth test every covered sample, remember the winning triangle.
+  // Visibility: depth test every covered sample, remember the winning triangle. A
+  // triangle's id is its position in the tile's traversal of the bins (the same in both
+  // passes), so that after coverage one pass over the tile's ids tells which triangles
+  // won any pixel; shading skips the rest (hidden, back of the scene, or covering no
+  // pixel centre) without scanning their rows.
+  std::uint32_t item = 0;
   for (int ci = 0; ci < job.chunk_count; ++ci) {
     const ChunkView& chunk = job.chunks[ci];
     const std::uint32_t begin = chunk.bin_offsets[tile], end = chunk.bin_offsets[tile + 1];
@@ -710,7 +715,7 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
     for (std::uint32_t bi = begin; bi < end; ++bi) {
       const std::uint16_t local = chunk.bin_items[bi];
       const Record& r = chunk.records[local];
-      const std::uint32_t id = (static_cast<std::uint32_t>(ci) << 16) | local;
+      const std::uint32_t id = item++;
       const int px0 = std::max(r.min_x, x0), px1 = std::min(r.max_x, x0 + w - 1);
       const int py0 = std::max(r.min_y, y0), py1 = std::min(r.max_y, y0 + h - 1);
       if (px0 > px1 || py0 > py1) continue;
@@ -727,6 +732,12 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
                   sizeof(float) * static_cast<std::size_t>(w));
     return;
   }
+  if (item > 0) std::memset(ts.won, 0, item);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::uint32_t id = ts.id[y * kTileStride + x];
+      if (id != kNoTriangle) ts.won[id] = 1;
+    }
 
   // Shading: each visible pixel once, a run of same-triangle pixels in a row at a time.
   // Per-pixel lighting is batched by state and side.
@@ -808,15 +819,17 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
   // Shade triangle by triangle, in submission order, over the pixels each one won: the
   // interpolation planes are made once per triangle and tile. The order does not change
   // any value (each pixel is computed on its own), so images stay bit-identical.
+  item = 0;
   for (int ci = 0; ci < job.chunk_count; ++ci) {
     const ChunkView& chunk = job.chunks[ci];
     const std::uint32_t begin = chunk.bin_offsets[tile], end = chunk.bin_offsets[tile + 1];
     const std::uint32_t state_index = chunk.state;
     const TileState& s = job.states[state_index];
     for (std::uint32_t bi = begin; bi < end; ++bi) {
+      const std::uint32_t id = item++;
+      if (!ts.won[id]) continue;
       const std::uint16_t local = chunk.bin_items[bi];
       const Record& r = chunk.records[local];
-      const std::uint32_t id = (static_cast<std::uint32_t>(ci) << 16) | local;
       const int rx0 = std::max(r.min_x, x0) - x0, rx1 = std::min(r.max_x, x0 + w - 1) - x0;
       const int ry0 = std::max(r.min_y, y0) - y0, ry1 = std::min(r.max_y, y0 + h - 1) - y0;
       for (int py = ry0; py <= ry1; ++py) {
