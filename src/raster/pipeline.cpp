@@ -1,6 +1,7 @@
 #include "raster/pipeline.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -297,6 +298,29 @@ void setup_triangle(const SetupContext& ctx, const VertexOut* a, const VertexOut
   setup_screen_triangle(ctx, sv, v, flat, chunk);
 }
 
+// Whether any pixel centre in the record's pixel range is inside it, by the tile stage's
+// rule: edge k (vertices k+1 -> k+2) is E = dx (y - y_i) - dy (x - x_i) at the sample,
+// >= 0 inside, minus 1 off top and left edges (raster space, positive area).
+bool covers_a_sample(const Record& r) {
+  std::int64_t a[3], b[3], c[3];
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const std::int64_t dx = std::int64_t(r.x[j]) - r.x[i], dy = std::int64_t(r.y[j]) - r.y[i];
+    const bool top_left = dy < 0 || (dy == 0 && dx > 0);
+    a[k] = -dy;
+    b[k] = dx;
+    c[k] = dy * r.x[i] - dx * r.y[i] + (top_left ? 0 : -1);
+  }
+  for (int py = r.min_y; py <= r.max_y; ++py)
+    for (int px = r.min_x; px <= r.max_x; ++px) {
+      const std::int64_t sx = std::int64_t(px) * kOne + kHalf, sy = std::int64_t(py) * kOne + kHalf;
+      const std::int64_t e0 = a[0] * sx + b[0] * sy + c[0], e1 = a[1] * sx + b[1] * sy + c[1],
+                         e2 = a[2] * sx + b[2] * sy + c[2];
+      if ((e0 | e1 | e2) >= 0) return true;
+    }
+  return false;
+}
+
 void setup_screen_triangle(const SetupContext& ctx, const ScreenVertex* sv[3], const VertexOut* v[3],
                            const FlatColors* flat, Chunk& chunk) {
   Record r;
@@ -339,6 +363,11 @@ void setup_screen_triangle(const SetupContext& ctx, const ScreenVertex* sv[3], c
   r.max_y =
       static_cast<std::int32_t>(std::min<std::int64_t>((max_y - kHalf) >> kSubpixelBits, ctx.scissor_y1 - 1));
   if (r.min_x > r.max_x || r.min_y > r.max_y) return;
+  // Small triangles (most of a dense mesh's) often cover no pixel centre at all: with
+  // at most 4 candidate pixels, test them here and drop the triangle if none is inside,
+  // before it costs binning and a tile's coverage pass.
+  if ((std::int64_t(r.max_x) - r.min_x + 1) * (std::int64_t(r.max_y) - r.min_y + 1) <= 4 && !covers_a_sample(r))
+    return;
   if (ctx.polygon && (s.polygon_offset_factor != 0.0f || s.polygon_offset_units != 0.0f)) {
     // glPolygonOffset: the depth plane's largest slope in pixels, times the factor, plus
     // units of the smallest resolvable depth difference (2^-24 for these float depths).
@@ -543,18 +572,21 @@ void expand_line(const SetupContext& ctx, const VertexOut& v0, const VertexOut& 
 void bin_chunk(const SetupContext& ctx, Chunk& chunk) {
   const int tiles_x = ctx.tiles_x, size = ctx.tile_size;
   const int tiles_y = (ctx.target_height + size - 1) / size;
+  // Tile sizes are powers of two and records' pixel ranges lie in the target (>= 0):
+  // shifts, not divisions.
+  const int shift = std::countr_zero(static_cast<unsigned>(size));
   chunk.bin_offsets.assign(static_cast<std::size_t>(tiles_x) * tiles_y + 1, 0);
   for (const Record& r : chunk.records)
-    for (int ty = r.min_y / size; ty <= r.max_y / size; ++ty)
-      for (int tx = r.min_x / size; tx <= r.max_x / size; ++tx)
+    for (int ty = r.min_y >> shift; ty <= r.max_y >> shift; ++ty)
+      for (int tx = r.min_x >> shift; tx <= r.max_x >> shift; ++tx)
         ++chunk.bin_offsets[ty * tiles_x + tx + 1];
   for (std::size_t i = 1; i < chunk.bin_offsets.size(); ++i) chunk.bin_offsets[i] += chunk.bin_offsets[i - 1];
   chunk.bin_items.resize(chunk.bin_offsets.back());
   std::vector<std::uint32_t> fill(chunk.bin_offsets.begin(), chunk.bin_offsets.end() - 1);
   for (std::size_t i = 0; i < chunk.records.size(); ++i) {
     const Record& r = chunk.records[i];
-    for (int ty = r.min_y / size; ty <= r.max_y / size; ++ty)
-      for (int tx = r.min_x / size; tx <= r.max_x / size; ++tx)
+    for (int ty = r.min_y >> shift; ty <= r.max_y >> shift; ++ty)
+      for (int tx = r.min_x >> shift; tx <= r.max_x >> shift; ++tx)
         chunk.bin_items[fill[ty * tiles_x + tx]++] = static_cast<std::uint16_t>(i);
   }
 }

@@ -87,6 +87,27 @@ TEST(Rasterizer, SharedEdgesCoverEveryPixelExactlyOnce) {
   expect_exact_cover(coverage_counts(tris), 3.3f, 2.7f, 60.2f, 45.1f);
 }
 
+TEST(Rasterizer, SubPixelTrianglesCoverEveryPixelExactlyOnce) {
+  // Cells of about 0.45 x 0.4 pixels: most triangles hold no pixel centre and are
+  // dropped at setup, the rest hold one or two; the union must still cover every
+  // centre inside exactly once.
+  const float x0 = 20.3f, y0 = 15.2f, x1 = 31.1f, y1 = 24.9f;
+  const std::vector<ClipDraw> tris = jittered_grid(24, x0, y0, x1, y1, 0.15f, false);
+  const std::vector<int> count = coverage_counts(tris);
+  int inside = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const float cx = x + 0.5f, cy = y + 0.5f;
+      const bool in = cx > x0 && cx < x1 && cy > y0 && cy < y1;
+      ASSERT_EQ(count[y * kW + x], in ? 1 : 0) << "pixel (" << x << "," << y << ")";
+      inside += in;
+    }
+  EXPECT_EQ(inside, 11 * 10);
+  int empty = 0;
+  for (const ClipDraw& t : tris) empty += coverage_counts({t}) == std::vector<int>(kW * kH, 0);
+  EXPECT_GT(empty, static_cast<int>(tris.size()) / 2) << "the cells are meant to be mostly smaller than a pixel";
+}
+
 TEST(Rasterizer, EdgesThroughPixelCentresCoverEachPixelOnce) {
   // Vertices on pixel centres: many samples lie exactly on shared edges.
   auto tris = jittered_grid(5, 4.0f, 4.0f, 58.0f, 42.0f, 2.0f, true);
