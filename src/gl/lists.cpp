@@ -420,7 +420,8 @@ void glCallLists(Context& c, GLsizei n, GLenum type, const GLvoid* lists) {
     // The names are stored; the list base is added when the list runs.
     if (!c.compiling_overflowed) {
       std::lock_guard<std::mutex> lock(c.list_store->mutex);
-      const std::size_t bytes = (1 + names.size() + c.compiling_words.size()) * sizeof(std::uint32_t);
+      const std::size_t bytes =
+          (1 + names.size() + c.compiling_words.size()) * sizeof(std::uint32_t) + c.compiling_image_bytes;
       if (names.size() > 0xFFFF || c.list_store->bytes + bytes > kListMemoryCap) {
         c.compiling_overflowed = true;
         c.set_error(GL_OUT_OF_MEMORY);
