@@ -34,6 +34,14 @@ constexpr int kMaxViewportSide = kMaxImageSide;
 // bytes of recorded commands; beyond it a command raises GL_OUT_OF_MEMORY and the
 // list being compiled stops growing.
 constexpr std::size_t kListMemoryCap = std::size_t(256) << 20;
+// One list the program calls (glCallList, or each name of a glCallLists outside a
+// list) replays at most this many bytes of lists, counting every list it calls, to
+// any depth, each time that list runs. Without it nesting multiplies work without
+// bound: 64 lists each calling the next twice, or one list calling itself twice,
+// replay 2^64 lists. A list that would go beyond it is not run: the call raises
+// GL_OUT_OF_MEMORY and runs no more lists. It equals kListMemoryCap, so a list called
+// directly always runs in full.
+constexpr std::size_t kListReplayCap = kListMemoryCap;
 // Retained geometry of display lists (lists.cpp) beyond this many bytes is not kept;
 // those blocks replay through their commands.
 constexpr std::size_t kRetainedMemoryCap = std::size_t(256) << 20;
@@ -330,6 +338,10 @@ struct Context {
   std::size_t compiling_image_bytes = 0;
   bool compiling_overflowed = false;
   int list_depth = 0;  // nesting of glCallList execution
+  // Bytes of lists the outermost list being called has replayed, nested lists
+  // included, against kListReplayCap; stopped once a list did not fit.
+  std::size_t list_replay_bytes = 0;
+  bool list_replay_stopped = false;
   // True when a command must be recorded into the list being compiled.
   bool recording() const { return compiling_list != 0 && list_depth == 0; }
   // True when a command must also be executed (not compiling, or compile and execute).

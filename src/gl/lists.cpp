@@ -316,8 +316,21 @@ bool read_list_names(GLsizei n, GLenum type, const GLvoid* lists, std::vector<st
 void call_list(Context& c, GLuint name) {
   // Calls nested deeper than GL_MAX_LIST_NESTING are ignored (section 5.4).
   if (c.list_depth >= kMaxListNesting) return;
+  if (c.list_depth == 0) {
+    c.list_replay_bytes = 0;
+    c.list_replay_stopped = false;
+  }
+  if (c.list_replay_stopped) return;
   std::shared_ptr<const DisplayList> list = find_list(c, name);
   if (!list) return;
+  // Every list run counts against kListReplayCap. (Calls of empty or unknown lists
+  // cost nothing here: the words of the command calling them already counted.)
+  if (list->bytes() > kListReplayCap - c.list_replay_bytes) {
+    c.list_replay_stopped = true;
+    c.set_error(GL_OUT_OF_MEMORY);
+    return;
+  }
+  c.list_replay_bytes += list->bytes();
   ++c.list_depth;
   try {
     execute(c, *list);

@@ -133,6 +133,67 @@ TEST(GlLists, NestingAndItsLimit) {
   EXPECT_EQ(m[0], 1.0f);
 }
 
+float translation_x() {
+  GLfloat m[16];
+  glGetFloatv(GL_MODELVIEW_MATRIX, m);
+  return m[12];
+}
+
+// Lists first .. first + levels - 1 each call the next `calls` times; the list after
+// them translates x by 1. Calls the first from the identity and returns how many times
+// the last ran.
+float call_tree(GLuint first, GLuint levels, int calls) {
+  for (GLuint k = first; k < first + levels; ++k) {
+    glNewList(k, GL_COMPILE);
+    for (int call = 0; call < calls; ++call) glCallList(k + 1);
+    glEndList();
+  }
+  glNewList(first + levels, GL_COMPILE);
+  glTranslatef(1, 0, 0);
+  glEndList();
+  glLoadIdentity();
+  glCallList(first);
+  return translation_x();
+}
+
+TEST(GlLists, NestingThatMultipliesStopsAtTheReplayCap) {
+  GlContext gl;
+  // List 1 translates and calls itself twice: 2^64 - 1 runs within the nesting limit,
+  // which would never end. One call replays at most 256 MiB of lists (as much as the
+  // lists may hold), counting each run: this list is 32 bytes (the translation's four
+  // words, each call's two), so 2^23 runs fit; the next is refused with
+  // GL_OUT_OF_MEMORY and no further list runs.
+  glNewList(1, GL_COMPILE);
+  glTranslatef(1, 0, 0);
+  glCallList(1);
+  glCallList(1);
+  glEndList();
+  ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  glCallList(1);
+  EXPECT_EQ(glGetError(), GLenum(GL_OUT_OF_MEMORY));
+  EXPECT_EQ(translation_x(), 8388608.0f);  // 2^23 runs
+  // Each list glCallLists names starts afresh.
+  glLoadIdentity();
+  const GLubyte twice[] = {1, 1};
+  glCallLists(2, GL_UNSIGNED_BYTE, twice);
+  EXPECT_EQ(glGetError(), GLenum(GL_OUT_OF_MEMORY));
+  EXPECT_EQ(translation_x(), 16777216.0f);  // 2 x 2^23 runs
+
+  // Without a cycle: lists 10 to 72 each call the next twice, so list 73 would run
+  // 2^63 times within the nesting limit. Every run is 16 bytes, so 2^24 runs fit; in
+  // a depth-first walk of a binary tree about half the runs are leaves: list 73 runs
+  // between 2^23 - 31 and 2^23 times.
+  const float runs = call_tree(10, 63, 2);
+  EXPECT_EQ(glGetError(), GLenum(GL_OUT_OF_MEMORY));
+  EXPECT_GT(runs, 8388608.0f - 64);
+  EXPECT_LE(runs, 8388608.0f);
+
+  // Nesting that stays within the cap runs in full: lists 80 to 88 call the next four
+  // times, so list 89 runs 4^9 times; about 7 MiB of lists replayed.
+  EXPECT_EQ(call_tree(80, 9, 4), 262144.0f);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
 TEST(GlLists, CallListsAddsTheListBaseForEveryType) {
   GlContext gl;
   // List 10 + k translates x by 2^k.
