@@ -17,6 +17,15 @@
 // each, kMaxProgramTexels over the program), so that one input cannot legitimately
 // fill the fuzzer's memory cap; requests the GL refuses by size are always made.
 //
+// So are list calls compiled into lists: a program compiles at most
+// kMaxCompiledListCalls (one) list name into its lists, by glCallList or glCallLists,
+// so every list it calls runs at most 64 lists (a list calling itself, to
+// GL_MAX_LIST_NESTING). With two, a list calling itself twice asks for 2^64 runs,
+// which the GL stops at its replay cap of 256 MiB of lists per call; that is bounded
+// but can take the fuzzing build half a minute per call when the lists draw, so one
+// input could legitimately exceed the timeout. Calls the GL refuses (a negative count,
+// an unknown type) and calls outside list compilation are always made.
+//
 // After the program: glFinish, then the colour buffer must hold no NaN (float buffers)
 // and the bytes past the bound image (row length x height) must be untouched.
 #include <GL/gl.h>
@@ -30,6 +39,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <tuple>
 #include <vector>
@@ -112,6 +122,7 @@ constexpr GLsizei kRefusedSides[] = {3, 5, 63, 65, 100, -1, -64, 16385, 32768, I
 constexpr GLsizei kNullSides[] = {0, 1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 8192, 3, -1, 16384, 16385, INT32_MAX, INT32_MIN};
 constexpr std::size_t kMaxNullTexels = std::size_t{1} << 16;
 constexpr std::size_t kMaxProgramTexels = std::size_t{1} << 22;
+constexpr int kMaxCompiledListCalls = 1;
 constexpr GLenum kTexParameterNames[] = {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER,   GL_TEXTURE_WRAP_S,
                                          GL_TEXTURE_WRAP_T,     GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_PRIORITY,
                                          GL_TEXTURE_RESIDENT};
@@ -234,6 +245,9 @@ std::size_t g_extent = 0;
 // Texels the program's glTexImage2D calls have asked for so far.
 std::size_t g_texels = 0;
 
+// List names the program has compiled into lists so far.
+int g_compiled_list_calls = 0;
+
 void track_extent(GLenum type, GLenum format) {
   GLint w = 0, h = 0, row_length = 0;
   OSMesaGetIntegerv(OSMESA_WIDTH, &w);
@@ -301,6 +315,20 @@ bool null_image_allowed(GLsizei w, GLsizei h) {
   if (texels > (std::size_t{1} << 24)) return true;  // refused: GL_OUT_OF_MEMORY
   if (texels > kMaxNullTexels || g_texels + texels > kMaxProgramTexels) return false;
   g_texels += texels;
+  return true;
+}
+
+// Whether a glCallList or glCallLists of `names` list names may go ahead: always
+// outside list compilation, and while compiling within kMaxCompiledListCalls.
+// Between glBegin and glEnd the GL_LIST_INDEX query fails (leaving an error the
+// program never reads: the interpreter discards them) and the call counts as compiled.
+bool list_calls_allowed(GLsizei names) {
+  if (names <= 0) return true;
+  GLint compiling = -1;
+  glGetIntegerv(GL_LIST_INDEX, &compiling);
+  if (compiling == 0) return true;
+  if (g_compiled_list_calls + names > kMaxCompiledListCalls) return false;
+  g_compiled_list_calls += names;
   return true;
 }
 
@@ -446,14 +474,20 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
       case 51: (void)glGenLists(in.small(8)); break;
       case 52: in_order(glNewList, in.u8() % 16, in.u8() & 1 ? GL_COMPILE : (in.u8() & 1 ? GL_COMPILE_AND_EXECUTE : in.e())); break;
       case 53: glEndList(); break;
-      case 54: glCallList(in.u8() % 20); break;
+      case 54: {
+        const GLuint list = in.u8() % 20;
+        if (list_calls_allowed(1)) glCallList(list);
+        break;
+      }
       case 55: {
         const GLsizei n = in.small(16);
         for (auto& x : b->lists) x = in.u8() % 20;
         static constexpr GLenum kTypes[] = {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT,
                                             GL_UNSIGNED_INT, GL_FLOAT, GL_2_BYTES, GL_3_BYTES, GL_4_BYTES};
         const std::uint8_t t = in.u8();
-        glCallLists(n, t < 200 ? kTypes[t % 10] : in.e(), b->lists);
+        const GLenum type = t < 200 ? kTypes[t % 10] : in.e();
+        const bool known = std::find(std::begin(kTypes), std::end(kTypes), type) != std::end(kTypes);
+        if (!known || list_calls_allowed(n)) glCallLists(n, type, b->lists);
         break;
       }
       case 56: in_order(glDeleteLists, in.u8() % 20, in.small(30)); break;
@@ -767,6 +801,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   GLUquadric* quad = gluNewQuadric();
   g_extent = 0;
   g_texels = 0;
+  g_compiled_list_calls = 0;
   std::memset(b->textures, 0, sizeof b->textures);
   track_extent(type, format);
   run_program(in, quad, type, format, width, height);
