@@ -36,12 +36,15 @@ constexpr int kMaxViewportSide = kMaxImageSide;
 constexpr std::size_t kListMemoryCap = std::size_t(256) << 20;
 // One list the program calls (glCallList, or each name of a glCallLists outside a
 // list) replays at most this many bytes of lists, counting every list it calls, to
-// any depth, each time that list runs. Without it nesting multiplies work without
-// bound: 64 lists each calling the next twice, or one list calling itself twice,
-// replay 2^64 lists. A list that would go beyond it is not run: the call raises
-// GL_OUT_OF_MEMORY and runs no more lists. It equals kListMemoryCap, so a list called
-// directly always runs in full.
-constexpr std::size_t kListReplayCap = kListMemoryCap;
+// any depth, each time that list runs, and each run as at least kListRunMinimumBytes.
+// Without it nesting multiplies work without bound: 64 lists each calling the next
+// twice, or one list calling itself twice, replay 2^64 lists. A list that would go
+// beyond it is not run: the call raises GL_OUT_OF_MEMORY and runs no more lists. It is
+// 16 times kListMemoryCap, so a scene list may call models' lists as many times as it
+// likes while their sizes add up to 4 GiB (a list called directly always runs in full),
+// and at most 2^20 lists run per call.
+constexpr std::size_t kListReplayCap = std::size_t(16) * kListMemoryCap;
+constexpr std::size_t kListRunMinimumBytes = 4096;
 // Retained geometry of display lists (lists.cpp) beyond this many bytes is not kept;
 // those blocks replay through their commands.
 constexpr std::size_t kRetainedMemoryCap = std::size_t(256) << 20;

@@ -323,14 +323,16 @@ void call_list(Context& c, GLuint name) {
   if (c.list_replay_stopped) return;
   std::shared_ptr<const DisplayList> list = find_list(c, name);
   if (!list) return;
-  // Every list run counts against kListReplayCap. (Calls of empty or unknown lists
-  // cost nothing here: the words of the command calling them already counted.)
-  if (list->bytes() > kListReplayCap - c.list_replay_bytes) {
+  // Every list run counts against kListReplayCap, as its size or kListRunMinimumBytes,
+  // whichever is more. (Calls of unknown lists cost nothing here: the words of the
+  // command calling them already counted.)
+  const std::size_t cost = std::max(list->bytes(), kListRunMinimumBytes);
+  if (cost > kListReplayCap - c.list_replay_bytes) {
     c.list_replay_stopped = true;
     c.set_error(GL_OUT_OF_MEMORY);
     return;
   }
-  c.list_replay_bytes += list->bytes();
+  c.list_replay_bytes += cost;
   ++c.list_depth;
   try {
     execute(c, *list);

@@ -159,10 +159,10 @@ float call_tree(GLuint first, GLuint levels, int calls) {
 TEST(GlLists, NestingThatMultipliesStopsAtTheReplayCap) {
   GlContext gl;
   // List 1 translates and calls itself twice: 2^64 - 1 runs within the nesting limit,
-  // which would never end. One call replays at most 256 MiB of lists (as much as the
-  // lists may hold), counting each run: this list is 32 bytes (the translation's four
-  // words, each call's two), so 2^23 runs fit; the next is refused with
-  // GL_OUT_OF_MEMORY and no further list runs.
+  // which would never end. One call replays at most 4 GiB of lists, counting each run
+  // as at least 4 KiB: this list is 32 bytes (the translation's four words, each call's
+  // two), so 2^20 runs fit; the next is refused with GL_OUT_OF_MEMORY and no further
+  // list runs.
   glNewList(1, GL_COMPILE);
   glTranslatef(1, 0, 0);
   glCallList(1);
@@ -171,25 +171,25 @@ TEST(GlLists, NestingThatMultipliesStopsAtTheReplayCap) {
   ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
   glCallList(1);
   EXPECT_EQ(glGetError(), GLenum(GL_OUT_OF_MEMORY));
-  EXPECT_EQ(translation_x(), 8388608.0f);  // 2^23 runs
+  EXPECT_EQ(translation_x(), 1048576.0f);  // 2^20 runs
   // Each list glCallLists names starts afresh.
   glLoadIdentity();
   const GLubyte twice[] = {1, 1};
   glCallLists(2, GL_UNSIGNED_BYTE, twice);
   EXPECT_EQ(glGetError(), GLenum(GL_OUT_OF_MEMORY));
-  EXPECT_EQ(translation_x(), 16777216.0f);  // 2 x 2^23 runs
+  EXPECT_EQ(translation_x(), 2097152.0f);  // 2 x 2^20 runs
 
   // Without a cycle: lists 10 to 72 each call the next twice, so list 73 would run
-  // 2^63 times within the nesting limit. Every run is 16 bytes, so 2^24 runs fit; in
-  // a depth-first walk of a binary tree about half the runs are leaves: list 73 runs
-  // between 2^23 - 31 and 2^23 times.
+  // 2^63 times within the nesting limit. 2^20 runs fit; in a depth-first walk of a
+  // binary tree about half the runs are leaves: list 73 runs between 2^19 - 31 and
+  // 2^19 times.
   const float runs = call_tree(10, 63, 2);
   EXPECT_EQ(glGetError(), GLenum(GL_OUT_OF_MEMORY));
-  EXPECT_GT(runs, 8388608.0f - 64);
-  EXPECT_LE(runs, 8388608.0f);
+  EXPECT_GT(runs, 524288.0f - 64);
+  EXPECT_LE(runs, 524288.0f);
 
   // Nesting that stays within the cap runs in full: lists 80 to 88 call the next four
-  // times, so list 89 runs 4^9 times; about 7 MiB of lists replayed.
+  // times, so list 89 runs 4^9 times (349,525 runs in all).
   EXPECT_EQ(call_tree(80, 9, 4), 262144.0f);
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
