@@ -194,6 +194,26 @@ TEST(GlLists, NestingThatMultipliesStopsAtTheReplayCap) {
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
+TEST(GlLists, AListMayCallListsMoreThanTheListMemoryInAll) {
+  // A scene list instancing a model: list 2 (a 1 MiB texture image and a translation)
+  // called 300 times by list 1 replays 300 MiB, more than the lists may hold (256 MiB),
+  // and must run in full.
+  GlContext gl;
+  std::vector<GLubyte> pixels(512 * 512 * 4, 128);
+  glNewList(2, GL_COMPILE);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 512, 512, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  glTranslatef(1, 0, 0);
+  glEndList();
+  glNewList(1, GL_COMPILE);
+  for (int i = 0; i < 300; ++i) glCallList(2);
+  glEndList();
+  ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  glLoadIdentity();
+  glCallList(1);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(translation_x(), 300.0f);
+}
+
 TEST(GlLists, CallListsAddsTheListBaseForEveryType) {
   GlContext gl;
   // List 10 + k translates x by 2^k.
