@@ -127,6 +127,10 @@ void light_vertices(const DrawState& s, RenderOutput output, VertexOut* out, int
   }
 }
 
+// run_vertices writes or zeroes each of VertexOut's fields by name: a new field must be
+// added there too.
+static_assert(kVertexFloats == 4 + 3 + 3 + 4 + 4 + 3 + 4 + 3 + 2 + 4, "VertexOut changed: see run_vertices");
+
 void run_vertices(const Frame& frame, const Draw& draw, int begin, int end, VertexOut* out,
                   ShadeScratch& scratch) {
   const DrawState& s = frame.states[draw.state];
@@ -138,7 +142,14 @@ void run_vertices(const Frame& frame, const Draw& draw, int begin, int end, Vert
   const bool mirrored = det < 0.0f;
   for (int i = begin; i < end; ++i) {
     VertexOut& v = out[i - begin];
-    std::memset(&v, 0, sizeof v);
+    // Every field is written below or zeroed here (plain stores: a memset of the whole
+    // vertex first cost more than the transforms).
+    std::fill(v.lit, v.lit + 4, 0.0f);
+    std::fill(v.lit_spec, v.lit_spec + 3, 0.0f);
+    std::fill(v.back_lit, v.back_lit + 4, 0.0f);
+    std::fill(v.back_lit_spec, v.back_lit_spec + 3, 0.0f);
+    std::fill(v.uv, v.uv + 2, 0.0f);
+    std::fill(v.tangent, v.tangent + 4, 0.0f);
     Vec4 eye = draw.eye_from_model * (g.positions.empty() ? to_vec4(g.positions3[i], 1.0f) : g.positions[i]);
     Vec4 clip = frame.clip_from_eye * eye;
     v.clip[0] = clip.x;
@@ -152,7 +163,6 @@ void run_vertices(const Frame& frame, const Draw& draw, int begin, int end, Vert
     v.eye[2] = eye.z * inv_w;
     Vec3 n = draw.eye_from_model_normal * (g.normals.empty() ? s.normal : g.normals[i]);
     n = n * s.normal_scale;
-    if (s.normalize_normals) n = normalize(n);
     v.normal[0] = n.x;
     v.normal[1] = n.y;
     v.normal[2] = n.z;
@@ -177,6 +187,15 @@ void run_vertices(const Frame& frame, const Draw& draw, int begin, int end, Vert
       v.tangent[3] = (t.w < 0.0f) != mirrored ? -1.0f : 1.0f;
     }
   }
+  // Normalized in a loop of their own: the square roots and divisions of independent
+  // vertices overlap there.
+  if (s.normalize_normals)
+    for (int i = 0; i < end - begin; ++i) {
+      const Vec3 n = normalize(Vec3{out[i].normal[0], out[i].normal[1], out[i].normal[2]});
+      out[i].normal[0] = n.x;
+      out[i].normal[1] = n.y;
+      out[i].normal[2] = n.z;
+    }
   if (needs_vertex_lighting(s, g.primitive)) light_vertices(s, frame.output, out, end - begin, scratch);
 }
 
