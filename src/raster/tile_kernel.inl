@@ -732,12 +732,13 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
                   sizeof(float) * static_cast<std::size_t>(w));
     return;
   }
-  if (item > 0) std::memset(ts.won, 0, item);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const std::uint32_t id = ts.id[y * kTileStride + x];
-      if (id != kNoTriangle) ts.won[id] = 1;
-    }
+  std::uint8_t* const won_any = ts.won;  // a local: byte stores may alias anything
+  if (item > 0) std::memset(won_any, 0, item);
+  for (int y = 0; y < h; ++y) {
+    const std::uint32_t* ids = ts.id + y * kTileStride;
+    for (int x = 0; x < w; ++x)
+      if (ids[x] != kNoTriangle) won_any[ids[x]] = 1;
+  }
 
   // Shading: each visible pixel once, a run of same-triangle pixels in a row at a time.
   // Per-pixel lighting is batched by state and side.
@@ -827,7 +828,7 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
     const TileState& s = job.states[state_index];
     for (std::uint32_t bi = begin; bi < end; ++bi) {
       const std::uint32_t id = item++;
-      if (!ts.won[id]) continue;
+      if (!won_any[id]) continue;
       const std::uint16_t local = chunk.bin_items[bi];
       const Record& r = chunk.records[local];
       const int rx0 = std::max(r.min_x, x0) - x0, rx1 = std::min(r.max_x, x0 + w - 1) - x0;
