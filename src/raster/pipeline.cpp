@@ -248,6 +248,7 @@ struct Chunk {
   std::uint32_t draw = 0;
   int first = 0, count = 0;  // triangles of the draw
   std::vector<Record> records;
+  std::vector<FlatRecord> flat;  // flat-shaded draws: one per record
   std::deque<VertexOut> clipped;  // vertices made by clipping (stable addresses)
   std::vector<std::uint32_t> bin_offsets;
   std::vector<std::uint16_t> bin_items;
@@ -404,8 +405,10 @@ void setup_screen_triangle(const SetupContext& ctx, const ScreenVertex* sv[3], c
   if (flat) {
     const float* col = r.back && s.two_sided ? flat->back : flat->front;
     const float* spec = r.back && s.two_sided ? flat->back_spec : flat->front_spec;
-    std::copy(col, col + 4, r.flat);
-    std::copy(spec, spec + 3, r.flat_spec);
+    FlatRecord f;
+    std::copy(col, col + 4, f.color);
+    std::copy(spec, spec + 3, f.spec);
+    chunk.flat.push_back(f);
   }
   chunk.records.push_back(r);
 }
@@ -790,6 +793,7 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   pool.parallel_for(static_cast<int>(chunks.size()), [&](int ci, int worker) {
     Chunk& chunk = chunks[ci];
     chunk.records.clear();
+    chunk.flat.clear();
     chunk.clipped.clear();
     const Draw& draw = frame.draws[chunk.draw];
     SetupContext local = ctx;
@@ -866,7 +870,8 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   for (const Chunk& ch : chunks) {
     if (ch.records.empty()) continue;
     chunk_views.push_back(
-        {ch.records.data(), ch.bin_offsets.data(), ch.bin_items.data(), frame.draws[ch.draw].state});
+        {ch.records.data(), ch.flat.empty() ? nullptr : ch.flat.data(), ch.bin_offsets.data(), ch.bin_items.data(),
+         frame.draws[ch.draw].state});
   }
   TileJob job;
   job.states = tile_states.data();

@@ -37,10 +37,15 @@ struct Record {
   float z[3];               // window depth
   float inv_w[3];           // 1 / clip w
   const VertexOut* v[3];
-  float flat[4];  // flat shading: the face's colour (front or back as it faces)
-  float flat_spec[3];
   std::int32_t min_x, min_y, max_x, max_y;  // pixels whose centres may be covered
   bool back;
+};
+
+// Flat shading: a record's face colour (front or back as it faces), kept beside the
+// records of flat-shaded draws only, so that the others' records stay small.
+struct FlatRecord {
+  float color[4];
+  float spec[3];
 };
 
 constexpr std::int64_t kOne = 1 << kSubpixelBits;
@@ -64,6 +69,7 @@ struct TileState {
 // A chunk's setup triangles and its bins (records per tile, CSR).
 struct ChunkView {
   const Record* records;
+  const FlatRecord* flat;  // one per record for flat-shaded draws, else null
   const std::uint32_t* bin_offsets;  // tiles + 1
   const std::uint16_t* bin_items;
   std::uint32_t state;  // index into TileJob::states

@@ -892,9 +892,9 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
             const bool flat = s.shading == ShadingMode::kFlat;
             if (flat) {
               for (int ch = 0; ch < 4; ++ch)
-                for (int j = 0; j < n; ++j) scratch[ch][j] = r.flat[ch];
+                for (int j = 0; j < n; ++j) scratch[ch][j] = chunk.flat[local].color[ch];
               for (int ch = 0; ch < 3; ++ch)
-                for (int j = 0; j < n; ++j) scratch[4 + ch][j] = r.flat_spec[ch];
+                for (int j = 0; j < n; ++j) scratch[4 + ch][j] = chunk.flat[local].spec[ch];
               if (textured) planes_of(r, lay.uv, 2);
             } else {
               for (int a = 0; a < 7; ++a) rows[a] = scratch[a];
