@@ -7,6 +7,7 @@
 #include <string>
 
 #include "softlight/error.hpp"
+#include "texture_rgba8.hpp"
 
 namespace softlight {
 
@@ -383,36 +384,45 @@ Texture Texture::from_levels(const std::vector<TextureImage>& levels, TextureBas
   return texture;
 }
 
+Texture texture_from_rgba8(const std::uint8_t* pixels, int width, int height, ColorSpace color_space) {
+  check_size(width, height);
+  TextureImage base;
+  base.width = width;
+  base.height = height;
+  base.texels.resize(static_cast<std::size_t>(width) * height);
+  // 256-entry tables: the decode is exact per 8-bit value and costs a lookup.
+  float to_float[256];
+  for (int i = 0; i < 256; ++i) {
+    const float value = static_cast<float>(i) / 255.0f;
+    to_float[i] = color_space == ColorSpace::kSrgb ? srgb_decode(value) : value;
+  }
+  for (int y = 0; y < height; ++y) {
+    const std::uint8_t* row = pixels + static_cast<std::size_t>(height - 1 - y) * width * 4;
+    Vec4* out = base.texels.data() + static_cast<std::size_t>(y) * width;
+    for (int x = 0; x < width; ++x) {
+      const std::uint8_t* p = row + 4 * x;
+      out[x] = {to_float[p[0]], to_float[p[1]], to_float[p[2]], static_cast<float>(p[3]) / 255.0f};
+    }
+  }
+  return Texture(base, TextureBaseFormat::kRgba);
+}
+
 Texture Texture::from_image(const Image& image, ColorSpace color_space) {
   if (image.empty()) throw InputError("cannot make a texture from an empty image");
   check_size(image.width(), image.height());
+  if (image.format() == PixelFormat::kRgba8) {
+    return texture_from_rgba8(image.data(), image.width(), image.height(), color_space);
+  }
   TextureImage base;
   base.width = image.width();
   base.height = image.height();
   base.texels.resize(static_cast<std::size_t>(base.width) * base.height);
   const bool srgb = color_space == ColorSpace::kSrgb;
-  if (image.format() == PixelFormat::kRgba8) {
-    // 256-entry tables: the decode is exact per 8-bit value and costs a lookup.
-    float to_float[256];
-    for (int i = 0; i < 256; ++i) {
-      const float value = static_cast<float>(i) / 255.0f;
-      to_float[i] = srgb ? srgb_decode(value) : value;
-    }
-    for (int y = 0; y < base.height; ++y) {
-      const std::uint8_t* row = image.row(base.height - 1 - y);
-      Vec4* out = base.texels.data() + static_cast<std::size_t>(y) * base.width;
-      for (int x = 0; x < base.width; ++x) {
-        const std::uint8_t* p = row + 4 * x;
-        out[x] = {to_float[p[0]], to_float[p[1]], to_float[p[2]], static_cast<float>(p[3]) / 255.0f};
-      }
-    }
-  } else {
-    for (int y = 0; y < base.height; ++y) {
-      for (int x = 0; x < base.width; ++x) {
-        Vec4 p = image.pixel(x, base.height - 1 - y);
-        if (srgb) p = {srgb_decode(p.x), srgb_decode(p.y), srgb_decode(p.z), p.w};
-        base.texels[static_cast<std::size_t>(y) * base.width + x] = p;
-      }
+  for (int y = 0; y < base.height; ++y) {
+    for (int x = 0; x < base.width; ++x) {
+      Vec4 p = image.pixel(x, base.height - 1 - y);
+      if (srgb) p = {srgb_decode(p.x), srgb_decode(p.y), srgb_decode(p.z), p.w};
+      base.texels[static_cast<std::size_t>(y) * base.width + x] = p;
     }
   }
   return Texture(base, TextureBaseFormat::kRgba);

@@ -21,6 +21,7 @@
 #include "softlight/png.hpp"
 #include "softlight/texture.hpp"
 #include "stb_image_decode.hpp"
+#include "texture_rgba8.hpp"
 
 namespace softlight {
 
@@ -347,25 +348,9 @@ Texture decode_with_stb(const std::uint8_t* data, std::size_t size, const std::s
   if (pixels.width() != width || pixels.height() != height) {
     fail(name, std::string("corrupt ") + format + " data (the decoded size differs from the header)");
   }
-  // stb_image's rows run top to bottom, as in the file; texture rows bottom to top.
-  TextureImage base;
-  base.width = pixels.width();
-  base.height = pixels.height();
-  base.texels.resize(static_cast<std::size_t>(base.width) * base.height);
-  float to_float[256];
-  for (int i = 0; i < 256; ++i) {
-    const float value = static_cast<float>(i) / 255.0f;
-    to_float[i] = color_space == ColorSpace::kSrgb ? srgb_decode(value) : value;
-  }
-  for (int y = 0; y < base.height; ++y) {
-    const std::uint8_t* row = pixels.data() + static_cast<std::size_t>(base.height - 1 - y) * base.width * 4;
-    Vec4* out = base.texels.data() + static_cast<std::size_t>(y) * base.width;
-    for (int x = 0; x < base.width; ++x) {
-      const std::uint8_t* p = row + 4 * x;
-      out[x] = {to_float[p[0]], to_float[p[1]], to_float[p[2]], static_cast<float>(p[3]) / 255.0f};
-    }
-  }
-  return Texture(base, TextureBaseFormat::kRgba);
+  // stb_image's rows run top to bottom, as in the file (for a BMP, whichever order it
+  // stores).
+  return texture_from_rgba8(pixels.data(), width, height, color_space);
 }
 
 }  // namespace
