@@ -19,13 +19,14 @@ endif()
 
 find_package(Threads REQUIRED)
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 
 add_library(softlight STATIC)
 add_library(softlight::softlight ALIAS softlight)
 target_include_directories(softlight
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(softlight PUBLIC Threads::Threads PRIVATE PNG::PNG)
+target_link_libraries(softlight PUBLIC Threads::Threads PRIVATE PNG::PNG JPEG::JPEG)
 # The renderer's floating-point code never reads errno from math functions nor enables
 # floating-point traps; saying so lets loops with sqrt, division and selects vectorize.
 target_compile_options(softlight PRIVATE -fno-math-errno -fno-trapping-math)

@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 packages=(
   g++ cmake ninja-build pkg-config
   libpng-dev        # PNG output and texture input
-  libstb-dev        # JPEG and BMP textures (stb_image, behind our own header checks)
+  libjpeg-dev       # JPEG textures (libjpeg-turbo, behind our own structure checks)
+  libstb-dev        # BMP textures only (stb_image, behind our own header checks)
   libcli11-dev      # the softlight command's arguments
   nlohmann-json3-dev          # scene files, glTF
   libgtest-dev libgmock-dev libbenchmark-dev  # tests, benchmarks

@@ -127,14 +127,14 @@ class Texture {
 // floor(log2(max(width, height))) + 1.
 int texture_level_count(int width, int height);
 
-// Reads a texture file: PNG (through decode_png), JPEG (baseline and progressive) and
-// BMP (uncompressed) through stb_image. The format is found from the file's first
-// bytes, not its name. Refused with an InputError whose file() is `path`: a missing
-// file, a directory or other non-regular file, a file over kMaxTextureFileBytes, an
-// unknown format (TGA, GIF, ... are not read), a header claiming more than
-// kMaxTextureSide per side or kMaxTextureTexels (before any pixel memory is
-// allocated), and corrupt or truncated data. Grey files load as (L, L, L, 1); files
-// without alpha get alpha 1. The result's base format is kRgba.
+// Reads a texture file: PNG (through decode_png), JPEG (baseline and progressive,
+// through libjpeg-turbo) and BMP (uncompressed, through stb_image). The format is found
+// from the file's first bytes, not its name. Refused with an InputError whose file() is
+// `path`: a missing file, a directory or other non-regular file, a file over
+// kMaxTextureFileBytes, an unknown format (TGA, GIF, ... are not read), a header
+// claiming more than kMaxTextureSide per side or kMaxTextureTexels (before any pixel
+// memory is allocated), and corrupt or truncated data. Grey files load as (L, L, L, 1);
+// files without alpha get alpha 1. The result's base format is kRgba.
 Texture load_texture(const std::string& path, ColorSpace color_space);
 
 // The same from bytes in memory; `name` is the file named in errors.

@@ -1,12 +1,17 @@
 // Texture files: reading with a size cap, recognising the format by its signature,
 // checking the header's size against softlight's limits before anything is decoded, and
-// decoding PNG (libpng, through decode_png) or JPEG and BMP (stb_image).
+// decoding PNG (libpng, through decode_png), JPEG (libjpeg-turbo, through
+// jpeg_decode.hpp) or BMP (stb_image).
 //
-// stb_image is not hardened against hostile files, so it only ever sees data whose
-// structure was checked here first: JPEG segments are walked to the end-of-image
-// marker (stb_image silently pads a truncated scan with zeros) and the frame size read;
-// a BMP's pixel array must fit in the file. stb_image's own limits (dimensions,
-// allocation size) back these checks up.
+// Every decoder only sees data whose structure was checked here first. A JPEG's
+// segments are walked to the end-of-image marker and its frame size and tables checked,
+// so that the usual problems (a cut file, a frame over the limits) are refused with a
+// clear message before any pixel memory exists;
+// libjpeg's own checks, made strict in jpeg_decode.cpp, back these up. stb_image is not
+// hardened against hostile files (Debian's 2.27 has undefined behaviour on hostile
+// JPEG data, which is why JPEG goes through libjpeg-turbo), so it reads only BMP, and
+// only one whose pixel array fits in the file; its own limits (dimensions, allocation
+// size) back that check up.
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +22,7 @@
 #include <vector>
 
 #include "core/memory.hpp"
+#include "jpeg_decode.hpp"
 #include "softlight/error.hpp"
 #include "softlight/png.hpp"
 #include "softlight/texture.hpp"
@@ -80,21 +86,26 @@ Texture decode_png_texture(const std::uint8_t* data, std::size_t size, const std
   return Texture::from_image(image, color_space);
 }
 
-// Walks a JPEG's marker structure (ITU-T T.81 annex B) before stb_image sees it:
+// Walks a JPEG's marker structure (ITU-T T.81 annex B) before libjpeg sees it:
 // SOI, then segments "FF m length(2) payload" and, after each SOS segment,
 // entropy-coded data in which FF is followed by 00 (a stuffed byte) or D0..D7 (restart
 // markers); any other FF m starts the next marker. Standalone markers (SOI, RSTn, TEM)
 // carry no length; fill bytes (extra FF) may precede any marker.
 //
-// Besides the size and the end-of-image marker, it checks what Debian's stb_image 2.27
-// trusts: a DHT table with more than 256 codes overflows its code length array, and a
-// scan that uses a Huffman table no DHT defined reads the table's uninitialized memory
-// as indices. Quantization tables a frame component names must be defined too.
+// It refuses, with a message saying why: a frame over the texture limits (before any
+// pixel memory is allocated), frame types and sample precisions that are not read, a
+// file without its end-of-image marker or too short for its frame, Huffman tables with
+// more than 256 codes, and scans or components that use tables no DHT or DQT defined.
+// libjpeg refuses most of these too, but later and in its own words. One it would
+// accept: an undefined Huffman table (libjpeg-turbo substitutes the standard tables,
+// which Motion-JPEG frames rely on; a still image naming a table it never defined is
+// corrupt).
 class JpegChecker {
  public:
   JpegChecker(const std::string& name, const std::uint8_t* data, std::size_t size)
       : name_(name), d_(data), n_(size) {}
 
+  // Returns when the structure is sound; width() and height() are then the frame's.
   void check() {
     std::size_t pos = 2;
     while (pos < n_) {
@@ -144,6 +155,9 @@ class JpegChecker {
                             : "truncated JPEG data: the file ends before the frame header");
   }
 
+  int width() const { return static_cast<int>(width_); }
+  int height() const { return static_cast<int>(height_); }
+
  private:
   [[noreturn]] void corrupt(const std::string& what) const { fail(name_, "corrupt JPEG data: " + what); }
 
@@ -156,6 +170,9 @@ class JpegChecker {
       fail(name_,
            "unsupported JPEG: only baseline, extended and progressive Huffman-coded "
            "files are read (not lossless, hierarchical or arithmetic-coded)");
+    }
+    if (p[0] != 8) {
+      fail(name_, "unsupported JPEG: " + std::to_string(p[0]) + "-bit samples (only 8-bit files are read)");
     }
     if (have_frame_) corrupt("a second frame header");
     have_frame_ = true;
@@ -213,8 +230,8 @@ class JpegChecker {
     const int count = p[0];
     const int spectral_start = p[1 + 2 * count];
     const int approximation_high = p[3 + 2 * count] >> 4;
-    // Which tables stb_image's decoder reads (T.81 G.1.2 for progressive scans):
-    // baseline scans read both; progressive DC scans read a DC table on their first
+    // Which tables a scan's decoding reads (T.81 G.1.2 for progressive scans):
+    // sequential scans read both; progressive DC scans read a DC table on their first
     // pass only; progressive AC scans read an AC table.
     const bool uses_dc = !progressive_ || (spectral_start == 0 && approximation_high == 0);
     const bool uses_ac = !progressive_ || spectral_start != 0;
@@ -238,8 +255,9 @@ class JpegChecker {
   // Every 8x8 block of every component is coded with at least one bit in the scans
   // that carry DC coefficients (a Huffman code is at least one bit long), so these
   // scans hold at least ceil(w / 8) * ceil(h / 8) bits for the full-resolution
-  // component alone. stb_image decodes a shorter scan by inventing zero bits after
-  // its end; a file that is too short for its size is refused instead.
+  // component alone. A shorter file has been cut and patched, or is a small file
+  // claiming a large frame; libjpeg would find the scan short too (and refuse it,
+  // jpeg_decode.cpp), but only after allocating for the frame and decoding up to there.
   void check_scan_data_size() const {
     const std::uint64_t blocks = (std::uint64_t{width_} + 7) / 8 * ((std::uint64_t{height_} + 7) / 8);
     if (dc_scan_bytes_ * 8 < blocks) {
@@ -332,24 +350,36 @@ void check_bmp_structure(const std::string& name, const std::uint8_t* d, std::si
   }
 }
 
-Texture decode_with_stb(const std::uint8_t* data, std::size_t size, const std::string& name,
-                        const char* format, ColorSpace color_space) {
+Texture decode_jpeg_texture(const std::uint8_t* data, std::size_t size, const std::string& name,
+                            ColorSpace color_space) {
+  JpegChecker checker(name, data, size);
+  checker.check();
+  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(checker.width()) * checker.height() * 4);
+  char message[jpeg::kMessageSize];
+  if (!jpeg::decode_rgba8(data, size, checker.width(), checker.height(), rgba.data(), message)) {
+    fail(name, message);
+  }
+  return texture_from_rgba8(rgba.data(), checker.width(), checker.height(), color_space);
+}
+
+Texture decode_bmp_texture(const std::uint8_t* data, std::size_t size, const std::string& name,
+                           ColorSpace color_space) {
+  check_bmp_structure(name, data, size);
   stb::ImageInfo info;
   if (const char* reason = stb::read_info(data, size, &info)) {
-    fail(name, std::string("corrupt ") + format + " data (" + reason + ")");
+    fail(name, std::string("corrupt BMP data (") + reason + ")");
   }
   // stb_image reports a top-down BMP's height as negative, as the file stores it.
   const int width = std::abs(info.width), height = std::abs(info.height);
-  check_header_size(name, format, static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height));
+  check_header_size(name, "BMP", static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height));
   stb::Pixels pixels;
   if (const char* reason = stb::decode_rgba8(data, size, &pixels)) {
-    fail(name, std::string("corrupt ") + format + " data (" + reason + ")");
+    fail(name, std::string("corrupt BMP data (") + reason + ")");
   }
   if (pixels.width() != width || pixels.height() != height) {
-    fail(name, std::string("corrupt ") + format + " data (the decoded size differs from the header)");
+    fail(name, "corrupt BMP data (the decoded size differs from the header)");
   }
-  // stb_image's rows run top to bottom, as in the file (for a BMP, whichever order it
-  // stores).
+  // stb_image's rows run top to bottom, top-down file or not.
   return texture_from_rgba8(pixels.data(), width, height, color_space);
 }
 
@@ -363,14 +393,8 @@ Texture decode_texture(const std::uint8_t* data, std::size_t size, const std::st
                    std::to_string(kMaxTextureFileBytes >> 20) + " MiB");
   }
   if (is_png(data, size)) return decode_png_texture(data, size, name, color_space);
-  if (is_jpeg(data, size)) {
-    JpegChecker(name, data, size).check();
-    return decode_with_stb(data, size, name, "JPEG", color_space);
-  }
-  if (is_bmp(data, size)) {
-    check_bmp_structure(name, data, size);
-    return decode_with_stb(data, size, name, "BMP", color_space);
-  }
+  if (is_jpeg(data, size)) return decode_jpeg_texture(data, size, name, color_space);
+  if (is_bmp(data, size)) return decode_bmp_texture(data, size, name, color_space);
   fail(name, "unsupported image format (textures are read from PNG, JPEG and BMP files)");
 }
 

@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +18,10 @@
 #include <string>
 #include <vector>
 
+// <jpeglib.h> needs size_t and FILE declared first.
+#include <jpeglib.h>
+
+#include "effects/jpeg_decode.hpp"
 #include "io/allocation_tracker.hpp"
 #include "softlight/error.hpp"
 #include "softlight/png.hpp"
@@ -818,23 +824,6 @@ TEST(TextureFiles, HugeHeadersAreRefusedBeforeAllocating) {
   EXPECT_LT(test::largest_allocation(), std::size_t{4096});
 }
 
-TEST(TextureFiles, TruncatedJpegIsRefused) {
-  const std::vector<std::uint8_t> jpeg = read_bytes(data_path("quadrants.jpg"));
-  ASSERT_GT(jpeg.size(), 100u);
-  const std::string half = input_error(
-      [&] { decode_texture(jpeg.data(), jpeg.size() / 2, "half.jpg", ColorSpace::kLinear); }, "half.jpg");
-  EXPECT_NE(half.find("truncated JPEG data"), std::string::npos) << half;
-  // Every cut, including inside the entropy-coded data and just before the final
-  // marker, is refused: stb_image alone would pad a short scan with zeros.
-  for (const char* name : {"quadrants.jpg", "quadrants_progressive.jpg", "grey.jpg"}) {
-    const std::vector<std::uint8_t> bytes = read_bytes(data_path(name));
-    for (std::size_t size = 1; size < bytes.size(); ++size) {
-      EXPECT_THROW(decode_texture(bytes.data(), size, name, ColorSpace::kLinear), InputError)
-          << name << " cut at " << size;
-    }
-  }
-}
-
 // Index of the first "FF marker" in a JPEG (after SOI), or npos.
 std::size_t find_marker(const std::vector<std::uint8_t>& jpeg, std::uint8_t marker) {
   for (std::size_t i = 2; i + 1 < jpeg.size(); ++i) {
@@ -843,15 +832,187 @@ std::size_t find_marker(const std::vector<std::uint8_t>& jpeg, std::uint8_t mark
   return std::string::npos;
 }
 
-TEST(TextureFiles, JpegStructureIsCheckedBeforeStbImage) {
+TEST(TextureFiles, TruncatedJpegIsRefused) {
+  const std::vector<std::uint8_t> quadrants = read_bytes(data_path("quadrants.jpg"));
+  ASSERT_GT(quadrants.size(), 100u);
+  const std::string half = input_error(
+      [&] { decode_texture(quadrants.data(), quadrants.size() / 2, "half.jpg", ColorSpace::kLinear); },
+      "half.jpg");
+  EXPECT_NE(half.find("truncated JPEG data"), std::string::npos) << half;
+  // Every cut, including inside the entropy-coded data and just before the final
+  // marker, is refused, by the structure walk and by libjpeg alone: left to its
+  // defaults libjpeg would end a cut file with a warning and pad it with grey.
+  for (const char* name : {"quadrants.jpg", "quadrants_progressive.jpg", "grey.jpg"}) {
+    const std::vector<std::uint8_t> bytes = read_bytes(data_path(name));
+    std::vector<std::uint8_t> rgba(16 * 16 * 4);
+    char message[jpeg::kMessageSize];
+    const int side = std::string(name) == "grey.jpg" ? 8 : 16;
+    ASSERT_TRUE(jpeg::decode_rgba8(bytes.data(), bytes.size(), side, side, rgba.data(), message)) << message;
+    for (std::size_t size = 1; size < bytes.size(); ++size) {
+      EXPECT_THROW(decode_texture(bytes.data(), size, name, ColorSpace::kLinear), InputError)
+          << name << " cut at " << size;
+      EXPECT_FALSE(jpeg::decode_rgba8(bytes.data(), size, side, side, rgba.data(), message))
+          << name << " cut at " << size;
+    }
+    // A cut in the scan's data: libjpeg's own words for it.
+    const std::size_t cut = bytes.size() - 3;
+    ASSERT_FALSE(jpeg::decode_rgba8(bytes.data(), cut, side, side, rgba.data(), message));
+    EXPECT_STREQ(message, "corrupt JPEG data (Premature end of JPEG file)") << name;
+  }
+  // Entropy-coded data cut short but the end-of-image marker put back, with enough
+  // data left for the structure walk's size check: libjpeg finds the scan short.
+  {
+    const std::size_t sos = find_marker(quadrants, 0xda);
+    ASSERT_NE(sos, std::string::npos);
+    const std::size_t data_start = sos + 2 + ((quadrants[sos + 2] << 8) | quadrants[sos + 3]);
+    std::vector<std::uint8_t> patched(quadrants.begin(),
+                                      quadrants.begin() + static_cast<std::ptrdiff_t>(data_start + 4));
+    patched.push_back(0xff);
+    patched.push_back(0xd9);
+    const std::string message = input_error(
+        [&] { decode_texture(patched.data(), patched.size(), "patched.jpg", ColorSpace::kLinear); },
+        "patched.jpg");
+    EXPECT_EQ(message, "corrupt JPEG data (premature end of data segment)");
+  }
+}
+
+// Stray bytes between two segments are skipped (libjpeg warns, and that warning alone
+// is not fatal): the picture is complete.
+TEST(TextureFiles, StrayBytesBeforeAMarkerAreSkipped) {
+  const std::vector<std::uint8_t> original = read_bytes(data_path("quadrants.jpg"));
+  std::vector<std::uint8_t> bytes = original;
+  const std::size_t sof = find_marker(bytes, 0xc0);
+  ASSERT_NE(sof, std::string::npos);
+  bytes.insert(bytes.begin() + static_cast<std::ptrdiff_t>(sof), {0x00, 0x12, 0x34});
+  const Texture expected = decode_texture(original.data(), original.size(), "q.jpg", ColorSpace::kLinear);
+  const Texture texture = decode_texture(bytes.data(), bytes.size(), "q.jpg", ColorSpace::kLinear);
+  for (int y = 0; y < 16; ++y) {
+    for (int x = 0; x < 16; ++x) EXPECT_EQ(texture.level(0).texel(x, y), expected.level(0).texel(x, y));
+  }
+}
+
+// ---- JPEG files made with libjpeg's encoder, for what the committed files lack ----
+
+struct JpegEncoding {
+  J_COLOR_SPACE input = JCS_RGB;      // the samples given: JCS_GRAYSCALE, JCS_RGB or JCS_CMYK
+  J_COLOR_SPACE file = JCS_UNKNOWN;   // what the file stores; JCS_UNKNOWN: libjpeg's choice
+  bool adobe_marker = true;           // false: a CMYK file without Adobe's APP14 marker
+};
+
+// Encodes width x height pixels of `samples` (1, 3 or 4 bytes each, rows top to
+// bottom) at quality 100, every component at full resolution. libjpeg's default error
+// handler ends the test binary if encoding fails, which these inputs never make it do.
+std::vector<std::uint8_t> encode_jpeg(int width, int height, const std::vector<std::uint8_t>& samples,
+                                      const JpegEncoding& how) {
+  jpeg_compress_struct cinfo;
+  jpeg_error_mgr errors;
+  cinfo.err = jpeg_std_error(&errors);
+  jpeg_create_compress(&cinfo);
+  unsigned char* buffer = nullptr;
+  unsigned long size = 0;
+  jpeg_mem_dest(&cinfo, &buffer, &size);
+  cinfo.image_width = static_cast<JDIMENSION>(width);
+  cinfo.image_height = static_cast<JDIMENSION>(height);
+  cinfo.input_components = how.input == JCS_GRAYSCALE ? 1 : how.input == JCS_CMYK ? 4 : 3;
+  cinfo.in_color_space = how.input;
+  jpeg_set_defaults(&cinfo);
+  jpeg_set_quality(&cinfo, 100, TRUE);
+  if (how.file != JCS_UNKNOWN) jpeg_set_colorspace(&cinfo, how.file);
+  if (!how.adobe_marker) cinfo.write_Adobe_marker = FALSE;
+  for (int c = 0; c < cinfo.num_components; ++c) {
+    cinfo.comp_info[c].h_samp_factor = 1;
+    cinfo.comp_info[c].v_samp_factor = 1;
+  }
+  jpeg_start_compress(&cinfo, TRUE);
+  const std::size_t row_bytes = static_cast<std::size_t>(width) * cinfo.input_components;
+  while (cinfo.next_scanline < cinfo.image_height) {
+    JSAMPROW row = const_cast<JSAMPLE*>(samples.data() + cinfo.next_scanline * row_bytes);
+    jpeg_write_scanlines(&cinfo, &row, 1);
+  }
+  jpeg_finish_compress(&cinfo);
+  jpeg_destroy_compress(&cinfo);
+  std::vector<std::uint8_t> bytes(buffer, buffer + size);
+  std::free(buffer);
+  return bytes;
+}
+
+// 16x16 pixels of `components` bytes, four uniform 8x8 quadrants (one JPEG block each,
+// so only the DC term is coded and quality 100 keeps the values): top-left, top-right,
+// bottom-left, bottom-right.
+std::vector<std::uint8_t> quadrant_samples(const std::vector<std::vector<std::uint8_t>>& quadrants) {
+  const std::size_t components = quadrants[0].size();
+  std::vector<std::uint8_t> samples;
+  for (int y = 0; y < 16; ++y) {
+    for (int x = 0; x < 16; ++x) {
+      const std::vector<std::uint8_t>& q = quadrants[(y < 8 ? 0 : 2) + (x < 8 ? 0 : 1)];
+      samples.insert(samples.end(), q.begin(), q.begin() + static_cast<std::ptrdiff_t>(components));
+    }
+  }
+  return samples;
+}
+
+TEST(TextureFiles, LoadsCmykAndYcckJpegs) {
+  // Inverted (Adobe) CMYK, 255 = no ink, and the RGB each gives: R = C * K / 255.
+  const std::vector<std::vector<std::uint8_t>> adobe = {
+      {255, 46, 46, 220}, {46, 255, 46, 220}, {46, 46, 255, 220}, {255, 255, 255, 230}};
+  auto rgb = [](const std::vector<std::uint8_t>& c) {
+    return Vec4{c[0] * c[3] / 255.0f / 255.0f, c[1] * c[3] / 255.0f / 255.0f, c[2] * c[3] / 255.0f / 255.0f,
+                1.0f};
+  };
+  std::vector<std::vector<std::uint8_t>> ink = adobe;  // the same colours as ink amounts
+  for (std::vector<std::uint8_t>& q : ink)
+    for (std::uint8_t& v : q) v = static_cast<std::uint8_t>(255 - v);
+  struct Case {
+    const char* name;
+    std::vector<std::uint8_t> bytes;
+    float tolerance;
+  };
+  const Case cases[] = {
+      // libjpeg writes CMYK with Adobe's marker (transform 0) unless told not to.
+      {"adobe_cmyk", encode_jpeg(16, 16, quadrant_samples(adobe), {JCS_CMYK, JCS_CMYK, true}), 1.5f},
+      {"plain_cmyk", encode_jpeg(16, 16, quadrant_samples(ink), {JCS_CMYK, JCS_CMYK, false}), 1.5f},
+      // YCCK (transform 2): the YCbCr of inverted C, M, Y, and K; colour conversion
+      // rounds, so within 3 levels.
+      {"ycck", encode_jpeg(16, 16, quadrant_samples(adobe), {JCS_CMYK, JCS_YCCK, true}), 3.0f},
+  };
+  for (const Case& c : cases) {
+    const Texture texture = decode_texture(c.bytes.data(), c.bytes.size(), c.name, ColorSpace::kLinear);
+    ASSERT_EQ(texture.width(), 16) << c.name;
+    const TextureLevel level = texture.level(0);
+    const float tolerance = c.tolerance / 255.0f;
+    for (int y = 0; y < 8; ++y) {
+      for (int x = 0; x < 8; ++x) {
+        expect_vec4_near(level.texel(x, y + 8), rgb(adobe[0]), tolerance, std::string(c.name) + " top-left");
+        expect_vec4_near(level.texel(x + 8, y + 8), rgb(adobe[1]), tolerance,
+                         std::string(c.name) + " top-right");
+        expect_vec4_near(level.texel(x, y), rgb(adobe[2]), tolerance, std::string(c.name) + " bottom-left");
+        expect_vec4_near(level.texel(x + 8, y), rgb(adobe[3]), tolerance,
+                         std::string(c.name) + " bottom-right");
+      }
+    }
+  }
+}
+
+// The input on which fuzzing found undefined behaviour (a signed overflow in the DC
+// prediction) in Debian's stb_image 2.27, which read JPEG before libjpeg did; the fuzz
+// target replays it under the sanitizers. Its scan ends long before its 179x169 frame
+// is coded (stb_image went on with zero bits), which libjpeg reports.
+TEST(TextureFiles, StbJpegOverflowInputIsRefused) {
+  const std::string path =
+      std::string(SOFTLIGHT_SOURCE_DIR) + "/tests/data/regress/texture/stb_jpeg_dc_prediction_overflow.jpg";
+  const std::string message = input_error([&] { load_texture(path, ColorSpace::kSrgb); }, path);
+  EXPECT_EQ(message, "corrupt JPEG data (premature end of data segment)");
+}
+
+TEST(TextureFiles, JpegStructureIsCheckedBeforeDecoding) {
   const std::vector<std::uint8_t> original = read_bytes(data_path("quadrants.jpg"));
   auto refusal = [](const std::vector<std::uint8_t>& bytes) {
     return input_error([&] { decode_texture(bytes.data(), bytes.size(), "q.jpg", ColorSpace::kLinear); },
                        "q.jpg");
   };
-  // Huffman code counts adding up to more than 256 (Debian's stb_image 2.27 would write
-  // past its code length table): the first table's 16 counts follow FF C4, length (2)
-  // and class/number (1).
+  // Huffman code counts adding up to more than 256 (no valid table has more; Debian's
+  // stb_image 2.27, which read JPEG before libjpeg, wrote past its code length table):
+  // the first table's 16 counts follow FF C4, length (2) and class/number (1).
   {
     std::vector<std::uint8_t> bytes = original;
     const std::size_t dht = find_marker(bytes, 0xc4);
@@ -860,9 +1021,9 @@ TEST(TextureFiles, JpegStructureIsCheckedBeforeStbImage) {
     bytes[dht + 5 + 15] = 200;
     EXPECT_NE(refusal(bytes).find("Huffman table with"), std::string::npos);
   }
-  // A scan naming Huffman tables no DHT defined (stb_image would read uninitialized
-  // tables): the first component's selector byte follows FF DA, length (2), count (1)
-  // and component id (1).
+  // A scan naming Huffman tables no DHT defined (libjpeg-turbo would substitute the
+  // standard tables): the first component's selector byte follows FF DA, length (2),
+  // count (1) and component id (1).
   {
     std::vector<std::uint8_t> bytes = original;
     const std::size_t sos = find_marker(bytes, 0xda);
@@ -871,7 +1032,7 @@ TEST(TextureFiles, JpegStructureIsCheckedBeforeStbImage) {
     EXPECT_NE(refusal(bytes).find("undefined Huffman table"), std::string::npos);
   }
   // The scan's data removed but the end-of-image marker kept: 16x16 is 4 blocks, which
-  // need at least 4 bits of DC data; stb_image would decode zeros.
+  // need at least 4 bits of DC data.
   {
     const std::size_t sos = find_marker(original, 0xda);
     const std::size_t header_end = sos + 2 + ((original[sos + 2] << 8) | original[sos + 3]);
@@ -889,12 +1050,20 @@ TEST(TextureFiles, JpegStructureIsCheckedBeforeStbImage) {
     bytes[sof + 1] = 0xc3;
     EXPECT_NE(refusal(bytes).find("unsupported JPEG"), std::string::npos);
   }
+  // Nor 12-bit samples (precision, the first byte after FF C0 and the length).
+  {
+    std::vector<std::uint8_t> bytes = original;
+    const std::size_t sof = find_marker(bytes, 0xc0);
+    bytes[sof + 4] = 12;
+    EXPECT_EQ(refusal(bytes), "unsupported JPEG: 12-bit samples (only 8-bit files are read)");
+  }
 }
 
 TEST(TextureFiles, CorruptJpegNeverCrashes) {
   // Deterministic mutations (1 to 4 bytes) of the committed JPEGs: each either decodes
   // to a 16x16 texture or is refused with an InputError. Run under the sanitizers
-  // (scripts/sanitize.sh) this also checks stb_image's memory accesses.
+  // (scripts/sanitize.sh) this also checks jpeg_decode.cpp's handling of libjpeg's
+  // errors (libjpeg itself is not instrumented).
   std::mt19937 rng(2024);
   int decoded = 0, refused = 0;
   for (const char* name : {"quadrants.jpg", "quadrants_progressive.jpg"}) {

@@ -1,5 +1,5 @@
-// decode_texture: PNG, JPEG and BMP (through stb_image), then the mip chain and a few
-// samples of it. Whatever loads must be within the texture limits.
+// decode_texture: PNG (libpng), JPEG (libjpeg-turbo) and BMP (stb_image), then the mip
+// chain and a few samples of it. Whatever loads must be within the texture limits.
 #include <cmath>
 
 #include "fuzz_common.hpp"
