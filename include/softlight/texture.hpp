@@ -40,6 +40,11 @@ constexpr std::size_t kMaxTextureTexels = std::size_t{1} << 24;
 constexpr std::size_t kMaxTextureDecodeBytes = kMaxTextureTexels * 4;
 // Largest texture file load_texture reads: 256 MiB.
 constexpr std::size_t kMaxTextureFileBytes = std::size_t{256} << 20;
+// Most scans (SOS segments) a JPEG texture may have. Decoding passes over every block
+// of a scan's components once per scan, so a small progressive file with thousands of
+// nearly empty scans would keep the decoder busy for a long time; encoders write about
+// 10 (libjpeg's progressive script for a colour image has 10).
+constexpr int kMaxJpegScans = 256;
 // Levels in the longest possible chain: 8192, 4096, ..., 1.
 constexpr int kMaxTextureLevels = 14;
 
@@ -133,8 +138,9 @@ int texture_level_count(int width, int height);
 // `path`: a missing file, a directory or other non-regular file, a file over
 // kMaxTextureFileBytes, an unknown format (TGA, GIF, ... are not read), a header
 // claiming more than kMaxTextureSide per side or kMaxTextureTexels (before any pixel
-// memory is allocated), and corrupt or truncated data. Grey files load as (L, L, L, 1);
-// files without alpha get alpha 1. The result's base format is kRgba.
+// memory is allocated), a JPEG with more than kMaxJpegScans scans, and corrupt or
+// truncated data. Grey files load as (L, L, L, 1); files without alpha get alpha 1.
+// The result's base format is kRgba.
 Texture load_texture(const std::string& path, ColorSpace color_space);
 
 // The same from bytes in memory; `name` is the file named in errors.

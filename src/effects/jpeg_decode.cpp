@@ -82,6 +82,21 @@ void emit_message(j_common_ptr cinfo, int msg_level) {
 // output_message: nothing goes to stderr.
 void output_message(j_common_ptr) {}
 
+// progress_monitor: libjpeg calls it between the units of work it does, scans
+// included, so a file with more than kMaxJpegScans scans is stopped soon after its
+// first excess SOS marker. texture_load.cpp's structure walk counts the scans before
+// decoding; this holds the limit even where that count and libjpeg's reading differ.
+void check_scan_count(j_common_ptr cinfo) {
+  if (!cinfo->is_decompressor) return;
+  const int scans = reinterpret_cast<j_decompress_ptr>(cinfo)->input_scan_number;
+  if (scans > kMaxJpegScans) {
+    ErrorManager* errors = error_manager(cinfo);
+    std::snprintf(errors->message, kMessageSize, "JPEG data has more than %d scans; the limit is %d",
+                  kMaxJpegScans, kMaxJpegScans);
+    std::longjmp(errors->jump, 1);
+  }
+}
+
 // a * b / 255, rounded to nearest.
 JSAMPLE multiply(unsigned a, unsigned b) { return static_cast<JSAMPLE>((a * b + 127) / 255); }
 
@@ -118,6 +133,7 @@ void cmyk_to_rgba(JSAMPLE* row, JDIMENSION width, bool inverted) {
 struct Decoder {
   jpeg_decompress_struct cinfo;
   ErrorManager errors;
+  jpeg_progress_mgr progress;
 };
 
 bool decode(Decoder* d, const std::uint8_t* data, std::size_t size, JDIMENSION width, JDIMENSION height,
@@ -129,15 +145,17 @@ bool decode(Decoder* d, const std::uint8_t* data, std::size_t size, JDIMENSION w
   d->errors.pub.emit_message = emit_message;
   d->errors.pub.output_message = output_message;
   d->errors.message = message;
+  d->progress.progress_monitor = check_scan_count;
   message[0] = '\0';
 
   if (setjmp(d->errors.jump)) {
-    // refuse() or refuse_with() wrote the message.
+    // refuse(), refuse_with() or check_scan_count() wrote the message.
     jpeg_destroy_decompress(cinfo);
     return false;
   }
   jpeg_create_decompress(cinfo);
   cinfo->mem->max_memory_to_use = static_cast<long>(kMaxDecoderMemory);
+  cinfo->progress = &d->progress;
   jpeg_mem_src(cinfo, data, static_cast<unsigned long>(size));
   jpeg_read_header(cinfo, TRUE);
   if (cinfo->image_width != width || cinfo->image_height != height) {

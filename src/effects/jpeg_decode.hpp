@@ -22,8 +22,9 @@ constexpr std::size_t kMessageSize = 320;
 // Returns true on success. Otherwise returns false with `message` holding why, for
 // example "corrupt JPEG data (Premature end of JPEG file)": every libjpeg error, and
 // every libjpeg warning but stray bytes before a marker, refuses the file, since
-// libjpeg otherwise decodes a truncated or corrupt scan as grey and carries on. So are
-// files whose decoding would need more memory than the largest accepted image needs.
+// libjpeg otherwise decodes a truncated or corrupt scan as grey and carries on. Files
+// with more than kMaxJpegScans scans are refused too, and so are files whose decoding
+// would need more memory than the largest accepted image needs.
 bool decode_rgba8(const std::uint8_t* data, std::size_t size, int width, int height, std::uint8_t* rgba,
                   char (&message)[kMessageSize]);
 

@@ -4,9 +4,9 @@
 // jpeg_decode.hpp) or BMP (stb_image).
 //
 // Every decoder only sees data whose structure was checked here first. A JPEG's
-// segments are walked to the end-of-image marker and its frame size and tables checked,
-// so that the usual problems (a cut file, a frame over the limits) are refused with a
-// clear message before any pixel memory exists;
+// segments are walked to the end-of-image marker and its frame size, tables and scan
+// count checked, so that the usual problems (a cut file, a frame over the limits, too
+// many scans) are refused with a clear message before any pixel memory exists;
 // libjpeg's own checks, made strict in jpeg_decode.cpp, back these up. stb_image is not
 // hardened against hostile files (Debian's 2.27 has undefined behaviour on hostile
 // JPEG data, which is why JPEG goes through libjpeg-turbo), so it reads only BMP, and
@@ -94,12 +94,12 @@ Texture decode_png_texture(const std::uint8_t* data, std::size_t size, const std
 //
 // It refuses, with a message saying why: a frame over the texture limits (before any
 // pixel memory is allocated), frame types and sample precisions that are not read, a
-// file without its end-of-image marker or too short for its frame, Huffman tables with
-// more than 256 codes, and scans or components that use tables no DHT or DQT defined.
-// libjpeg refuses most of these too, but later and in its own words. One it would
-// accept: an undefined Huffman table (libjpeg-turbo substitutes the standard tables,
-// which Motion-JPEG frames rely on; a still image naming a table it never defined is
-// corrupt).
+// file without its end-of-image marker or too short for its frame, more than
+// kMaxJpegScans scans, Huffman tables with more than 256 codes, and scans or components
+// that use tables no DHT or DQT defined. libjpeg refuses most of these too, but later
+// and in its own words. Two it would accept: any number of scans, and an undefined
+// Huffman table (libjpeg-turbo substitutes the standard tables, which Motion-JPEG
+// frames rely on; a still image naming a table it never defined is corrupt).
 class JpegChecker {
  public:
   JpegChecker(const std::string& name, const std::uint8_t* data, std::size_t size)
@@ -226,6 +226,10 @@ class JpegChecker {
   // spectral start, spectral end, successive approximation (1 each).
   void scan_header(const std::uint8_t* p, std::size_t size) {
     if (!have_frame_) corrupt("a scan before the frame header");
+    if (++scan_count_ > kMaxJpegScans) {
+      fail(name_, "JPEG data has more than " + std::to_string(kMaxJpegScans) + " scans; the limit is " +
+                      std::to_string(kMaxJpegScans));
+    }
     if (size < 1 || size != 4 + 2 * static_cast<std::size_t>(p[0])) corrupt("scan header length");
     const int count = p[0];
     const int spectral_start = p[1 + 2 * count];
@@ -289,6 +293,7 @@ class JpegChecker {
   const std::uint8_t* d_;
   std::size_t n_;
   bool have_frame_ = false, have_scan_ = false, progressive_ = false, dc_scan_ = false;
+  int scan_count_ = 0;
   std::uint32_t width_ = 0, height_ = 0;
   std::uint64_t dc_scan_bytes_ = 0;  // entropy-coded bytes of the scans with DC terms
   int component_count_ = 0;

@@ -1,8 +1,8 @@
 # Tests for src/effects. The allocation tracker (shared with tests/io) shows that
 # oversized texture headers are refused before pixel memory is allocated.
 softlight_test(effects_test unit texture_test.cpp texturing_test.cpp ../io/allocation_tracker.cpp)
-# texture_test.cpp makes the JPEGs the committed files lack (CMYK, YCCK) with libjpeg's
-# encoder.
+# texture_test.cpp makes the JPEGs the committed files lack (CMYK, hundreds of scans)
+# with libjpeg's encoder.
 target_link_libraries(effects_test PRIVATE JPEG::JPEG)
 # SSAO and supersampling (src/effects/ssao.cpp, supersample.cpp) through render().
 softlight_test(ssao_test unit ssao_test.cpp)

@@ -897,6 +897,7 @@ struct JpegEncoding {
   J_COLOR_SPACE input = JCS_RGB;      // the samples given: JCS_GRAYSCALE, JCS_RGB or JCS_CMYK
   J_COLOR_SPACE file = JCS_UNKNOWN;   // what the file stores; JCS_UNKNOWN: libjpeg's choice
   bool adobe_marker = true;           // false: a CMYK file without Adobe's APP14 marker
+  std::vector<jpeg_scan_info> scans;  // a progression script; empty: one sequential scan
 };
 
 // Encodes width x height pixels of `samples` (1, 3 or 4 bytes each, rows top to
@@ -922,6 +923,10 @@ std::vector<std::uint8_t> encode_jpeg(int width, int height, const std::vector<s
   for (int c = 0; c < cinfo.num_components; ++c) {
     cinfo.comp_info[c].h_samp_factor = 1;
     cinfo.comp_info[c].v_samp_factor = 1;
+  }
+  if (!how.scans.empty()) {
+    cinfo.scan_info = how.scans.data();
+    cinfo.num_scans = static_cast<int>(how.scans.size());
   }
   jpeg_start_compress(&cinfo, TRUE);
   const std::size_t row_bytes = static_cast<std::size_t>(width) * cinfo.input_components;
@@ -969,11 +974,11 @@ TEST(TextureFiles, LoadsCmykAndYcckJpegs) {
   };
   const Case cases[] = {
       // libjpeg writes CMYK with Adobe's marker (transform 0) unless told not to.
-      {"adobe_cmyk", encode_jpeg(16, 16, quadrant_samples(adobe), {JCS_CMYK, JCS_CMYK, true}), 1.5f},
-      {"plain_cmyk", encode_jpeg(16, 16, quadrant_samples(ink), {JCS_CMYK, JCS_CMYK, false}), 1.5f},
+      {"adobe_cmyk", encode_jpeg(16, 16, quadrant_samples(adobe), {JCS_CMYK, JCS_CMYK, true, {}}), 1.5f},
+      {"plain_cmyk", encode_jpeg(16, 16, quadrant_samples(ink), {JCS_CMYK, JCS_CMYK, false, {}}), 1.5f},
       // YCCK (transform 2): the YCbCr of inverted C, M, Y, and K; colour conversion
       // rounds, so within 3 levels.
-      {"ycck", encode_jpeg(16, 16, quadrant_samples(adobe), {JCS_CMYK, JCS_YCCK, true}), 3.0f},
+      {"ycck", encode_jpeg(16, 16, quadrant_samples(adobe), {JCS_CMYK, JCS_YCCK, true, {}}), 3.0f},
   };
   for (const Case& c : cases) {
     const Texture texture = decode_texture(c.bytes.data(), c.bytes.size(), c.name, ColorSpace::kLinear);
@@ -991,6 +996,38 @@ TEST(TextureFiles, LoadsCmykAndYcckJpegs) {
       }
     }
   }
+}
+
+// A grey 8x8 progressive JPEG of uniform grey 100: one DC scan, then every AC
+// coefficient on its own, first sent with its low `refinements` bits dropped and then
+// refined a bit per scan, so 1 + 63 * (refinements + 1) scans, a valid progression.
+std::vector<std::uint8_t> many_scan_jpeg(int refinements) {
+  JpegEncoding how;
+  how.input = JCS_GRAYSCALE;
+  how.scans.push_back({1, {0}, 0, 0, 0, 0});
+  for (int k = 1; k < 64; ++k) {
+    how.scans.push_back({1, {0}, k, k, 0, refinements});
+    for (int al = refinements - 1; al >= 0; --al) how.scans.push_back({1, {0}, k, k, al + 1, al});
+  }
+  return encode_jpeg(8, 8, std::vector<std::uint8_t>(64, 100), how);
+}
+
+TEST(TextureFiles, JpegScanCountIsLimited) {
+  static_assert(1 + 63 * 4 <= kMaxJpegScans && 1 + 63 * 5 > kMaxJpegScans);
+  // 253 scans: under the limit, and decoded.
+  const std::vector<std::uint8_t> within = many_scan_jpeg(3);
+  const Texture texture = decode_texture(within.data(), within.size(), "253.jpg", ColorSpace::kLinear);
+  EXPECT_EQ(texture.level(0).texel(3, 5), (Vec4{100 / 255.0f, 100 / 255.0f, 100 / 255.0f, 1.0f}));
+  // 316 scans: refused by the structure walk, and by jpeg_decode.cpp's own count.
+  const std::vector<std::uint8_t> over = many_scan_jpeg(4);
+  EXPECT_EQ(input_error([&] { decode_texture(over.data(), over.size(), "316.jpg", ColorSpace::kLinear); },
+                        "316.jpg"),
+            "JPEG data has more than 256 scans; the limit is 256");
+  std::vector<std::uint8_t> rgba(8 * 8 * 4);
+  char message[jpeg::kMessageSize];
+  EXPECT_FALSE(jpeg::decode_rgba8(over.data(), over.size(), 8, 8, rgba.data(), message));
+  EXPECT_STREQ(message, "JPEG data has more than 256 scans; the limit is 256");
+  EXPECT_TRUE(jpeg::decode_rgba8(within.data(), within.size(), 8, 8, rgba.data(), message)) << message;
 }
 
 // The input on which fuzzing found undefined behaviour (a signed overflow in the DC
