@@ -664,8 +664,8 @@ TEST(TextureFiles, LoadsPngWrittenByWritePng) {
   EXPECT_FLOAT_EQ(srgb.level(0).texel(1, 0).x, srgb_decode(60.0f / 255.0f));
 }
 
-TEST(TextureFiles, LoadsBaselineAndProgressiveJpeg) {
-  for (const char* name : {"quadrants.jpg", "quadrants_progressive.jpg"}) {
+TEST(TextureFiles, LoadsBaselineProgressiveAndCmykJpeg) {
+  for (const char* name : {"quadrants.jpg", "quadrants_progressive.jpg", "quadrants_cmyk.jpg"}) {
     const Texture texture = load_texture(data_path(name), ColorSpace::kLinear);
     ASSERT_EQ(texture.width(), 16) << name;
     ASSERT_EQ(texture.height(), 16) << name;

@@ -348,7 +348,7 @@ def texture_seeds():
     png_seeds("texture")
     write("texture", "rgb24.bmp", bmp(3, 2))
     write("texture", "rgba32.bmp", bmp(2, 2, 32))
-    for name in ("grey.jpg", "quadrants.jpg", "quadrants_progressive.jpg"):
+    for name in ("grey.jpg", "quadrants.jpg", "quadrants_progressive.jpg", "quadrants_cmyk.jpg"):
         copy("texture", "textures/" + name)
 
 

@@ -7,6 +7,8 @@
 #   couple of levels at quality 100 with 4:4:4 chroma):
 #     top-left (220, 40, 40)   top-right (40, 220, 40)
 #     bottom-left (40, 40, 220) bottom-right (230, 230, 230)
+# quadrants_cmyk.jpg: the same quadrants converted to CMYK, which ImageMagick writes as
+#   Adobe's inverted CMYK in YCCK form (APP14 transform 2).
 # grey.jpg: 8x8 single-channel grey 128.
 set -eu
 cd "$(dirname "$0")"
@@ -18,4 +20,5 @@ quadrants() {
 }
 quadrants quadrants.jpg
 quadrants -interlace JPEG quadrants_progressive.jpg
+quadrants -colorspace CMYK quadrants_cmyk.jpg
 convert -size 8x8 xc:'rgb(128,128,128)' -colorspace Gray -strip -quality 100 grey.jpg
