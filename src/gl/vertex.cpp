@@ -490,6 +490,7 @@ bool have_vertices(const Context& c) { return c.vertex_array.enabled && c.vertex
 // Compiling glArrayElement, glDrawArrays or glDrawElements into a display list
 // records the vertices they select (GL 2.1 section 5.4).
 void record_element(Context& c, GLint i) {
+  if (i < 0) return;  // see array_element
   const Element e = element(c, i);
   if (c.normal_array.enabled) record(c, Op::kNormal, {W(e.normal.x), W(e.normal.y), W(e.normal.z)});
   if (c.color_array.enabled)
@@ -501,6 +502,9 @@ void record_element(Context& c, GLint i) {
 }
 
 void array_element(Context& c, GLint i) {
+  // GL leaves an element outside the arrays undefined; one before their start can only
+  // read memory that is not the program's, so a negative index issues nothing.
+  if (i < 0) return;
   const Element e = element(c, i);
   if (c.normal_array.enabled) set_normal(c, e.normal);
   if (c.color_array.enabled) set_color(c, e.color);

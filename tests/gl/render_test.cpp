@@ -37,6 +37,36 @@ struct FlatFixture : ::testing::Test {
   }
 };
 
+TEST(GlArrays, NegativeArrayElementIssuesNothing) {
+  // A triangle of elements 0, 1, 2 with element -1 among them (and compiled into a
+  // list the same way): the negative index adds no vertex, so the triangle is drawn as
+  // if it were not there.
+  GlContext gl(16, 16);
+  gl.pixel_projection();
+  const float positions[] = {2, 2, 14, 2, 8, 14};
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(2, GL_FLOAT, 0, positions);
+  glColor3f(1, 0, 0);
+  for (bool list : {false, true}) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    if (list) glNewList(1, GL_COMPILE);
+    glBegin(GL_TRIANGLES);
+    glArrayElement(0);
+    glArrayElement(-1);
+    glArrayElement(std::numeric_limits<GLint>::min());
+    glArrayElement(1);
+    glArrayElement(2);
+    glEnd();
+    if (list) {
+      glEndList();
+      glCallList(1);
+    }
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    EXPECT_EQ(gl.rgba(8, 6), (std::array<int, 4>{255, 0, 0, 255})) << (list ? "list" : "immediate");
+  }
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
+
 TEST_F(FlatFixture, IndependentTrianglesUseTheirLastVertex) {
   draw(GL_TRIANGLES, {{2, 2}, {30, 2}, {2, 30}, {34, 2}, {62, 2}, {62, 30}});
   EXPECT_EQ(gl.rgba(8, 8), palette(2));

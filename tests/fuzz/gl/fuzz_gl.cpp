@@ -8,7 +8,8 @@
 //
 // Pointers handed to the GL always point at buffers large enough for anything the
 // interpreter can ask for: vertex arrays have at most 256 elements of at most 64 bytes
-// apart, glReadPixels at most 64x64 pixels with pack parameters below 128, and
+// apart (glArrayElement asks for elements 0..255, or a negative index, which the GL
+// must ignore), glReadPixels at most 64x64 pixels with pack parameters below 128, and
 // glTexImage2D and glTexSubImage2D read at most 64x64 pixels (larger sizes only when
 // the GL must refuse them, or with no pixels) with unpack parameters below 128. So an
 // out-of-bounds access found here is softlight's, not the program's.
@@ -470,7 +471,9 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
         }
         break;
       }
-      case 50: glArrayElement(in.u8() & 0x80 ? in.i() : in.u8()); break;
+      // Elements 0..255 of the arrays, or a negative index (which the GL must ignore);
+      // larger ones would be outside the program's arrays.
+      case 50: glArrayElement(in.u8() & 0x80 ? -1 - static_cast<GLint>(in.u8()) : in.u8()); break;
       case 51: (void)glGenLists(in.small(8)); break;
       case 52: in_order(glNewList, in.u8() % 16, in.u8() & 1 ? GL_COMPILE : (in.u8() & 1 ? GL_COMPILE_AND_EXECUTE : in.e())); break;
       case 53: glEndList(); break;
