@@ -318,24 +318,15 @@ void setup_triangle(const SetupContext& ctx, const VertexOut* a, const VertexOut
   setup_screen_triangle(ctx, sv, v, flat, chunk);
 }
 
-// Whether any pixel centre in the record's pixel range is inside it, by the tile stage's
-// rule: edge k (vertices k+1 -> k+2) is E = dx (y - y_i) - dy (x - x_i) at the sample,
-// >= 0 inside, minus 1 off top and left edges (raster space, positive area).
+// Whether any pixel centre in the record's pixel range is inside it, by the tile
+// stage's rule (edges_of).
 bool covers_a_sample(const Record& r) {
-  std::int64_t a[3], b[3], c[3];
-  for (int k = 0; k < 3; ++k) {
-    const int i = (k + 1) % 3, j = (k + 2) % 3;
-    const std::int64_t dx = std::int64_t(r.x[j]) - r.x[i], dy = std::int64_t(r.y[j]) - r.y[i];
-    const bool top_left = dy < 0 || (dy == 0 && dx > 0);
-    a[k] = -dy;
-    b[k] = dx;
-    c[k] = dy * r.x[i] - dx * r.y[i] + (top_left ? 0 : -1);
-  }
+  const Edges e = edges_of(r);
   for (int py = r.min_y; py <= r.max_y; ++py)
     for (int px = r.min_x; px <= r.max_x; ++px) {
       const std::int64_t sx = std::int64_t(px) * kOne + kHalf, sy = std::int64_t(py) * kOne + kHalf;
-      const std::int64_t e0 = a[0] * sx + b[0] * sy + c[0], e1 = a[1] * sx + b[1] * sy + c[1],
-                         e2 = a[2] * sx + b[2] * sy + c[2];
+      const std::int64_t e0 = e.a[0] * sx + e.b[0] * sy + e.c[0], e1 = e.a[1] * sx + e.b[1] * sy + e.c[1],
+                         e2 = e.a[2] * sx + e.b[2] * sy + e.c[2];
       if ((e0 | e1 | e2) >= 0) return true;
     }
   return false;

@@ -2,9 +2,10 @@
 // binning) and its back half (tile_kernel.inl: visibility, shading, store), which is
 // compiled once per instruction set.
 //
-// Only plain data lives here. Code that both halves would inline must not: an inline
-// function compiled with AVX-512 in one translation unit and without in another is one
-// symbol to the linker, which may keep the AVX-512 copy for everyone.
+// Plain data lives here, and code only as static functions. Code that both halves
+// would inline must never be an ordinary inline function: one compiled with AVX-512 in
+// one translation unit and without in another is one symbol to the linker, which may
+// keep the AVX-512 copy for everyone; a static function is a separate copy per unit.
 #pragma once
 
 #include <cstdint>
@@ -51,6 +52,33 @@ struct FlatRecord {
 constexpr std::int64_t kOne = 1 << kSubpixelBits;
 constexpr std::int64_t kHalf = kOne / 2;
 constexpr std::uint32_t kNoTriangle = 0xFFFFFFFFu;
+
+// A record's edge functions: E_k(x, y) = a_k * x + b_k * y + c_k for edge k (vertices
+// k+1 -> k+2), >= 0 inside after the fill-rule bias, at fixed-point sample positions
+// (pixel p's sample at p * kOne + kHalf). The one coverage rule of the tile stage and
+// of setup's sub-pixel test. Static (internal linkage): the per-ISA kernels each get
+// their own copy, never one compiled for another instruction set.
+struct Edges {
+  std::int64_t a[3], b[3], c[3];
+  std::int64_t area;
+};
+
+[[gnu::always_inline]] static inline Edges edges_of(const Record& r) {
+  Edges e;
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const std::int64_t dx = std::int64_t(r.x[j]) - r.x[i], dy = std::int64_t(r.y[j]) - r.y[i];
+    // E(p) = dx * (p.y - y_i) - dy * (p.x - x_i); edge (i -> j) is a top or left edge
+    // (raster space, positive area) when dy < 0, or dy == 0 and dx > 0.
+    const bool top_left = dy < 0 || (dy == 0 && dx > 0);
+    e.a[k] = -dy;
+    e.b[k] = dx;
+    e.c[k] = dy * r.x[i] - dx * r.y[i] + (top_left ? 0 : -1);
+  }
+  e.area = (std::int64_t(r.x[1]) - r.x[0]) * (std::int64_t(r.y[2]) - r.y[0]) -
+           (std::int64_t(r.x[2]) - r.x[0]) * (std::int64_t(r.y[1]) - r.y[0]);
+  return e;
+}
 
 // What the tile stage needs of a DrawState, flattened.
 struct TileState {

@@ -30,34 +30,6 @@ namespace {
   z = ok ? z * inv : 0.0f;
 }
 
-// Edge (a -> b) is a top edge (horizontal, above the interior) or a left edge; in
-// raster space with positive area, that is dy < 0, or dy == 0 and dx > 0.
-[[gnu::always_inline]] inline bool top_left(std::int64_t dx, std::int64_t dy) {
-  return dy < 0 || (dy == 0 && dx > 0);
-}
-
-struct Edges {
-  // E_k(x, y) = a_k * x + b_k * y + c_k for edge k (vertices k+1 -> k+2), >= 0 inside
-  // after the fill-rule bias, at fixed-point sample positions.
-  std::int64_t a[3], b[3], c[3];
-  std::int64_t area;
-};
-
-Edges edges_of(const Record& r) {
-  Edges e;
-  for (int k = 0; k < 3; ++k) {
-    int i = (k + 1) % 3, j = (k + 2) % 3;
-    std::int64_t dx = std::int64_t(r.x[j]) - r.x[i], dy = std::int64_t(r.y[j]) - r.y[i];
-    // E(p) = dx * (p.y - y_i) - dy * (p.x - x_i)
-    e.a[k] = -dy;
-    e.b[k] = dx;
-    e.c[k] = dy * r.x[i] - dx * r.y[i] + (top_left(dx, dy) ? 0 : -1);
-  }
-  e.area = (std::int64_t(r.x[1]) - r.x[0]) * (std::int64_t(r.y[2]) - r.y[0]) -
-           (std::int64_t(r.x[2]) - r.x[0]) * (std::int64_t(r.y[1]) - r.y[0]);
-  return e;
-}
-
 template <DepthTest kFunc>
 [[gnu::always_inline]] inline bool depth_passes(float z, float stored) {
   if constexpr (kFunc == DepthTest::kNever) return false;
