@@ -340,6 +340,16 @@ GLint texture_int(Bytes& in) {
   if (k < 200) return static_cast<GLint>(kTexEnvModes[k % (sizeof kTexEnvModes / sizeof kTexEnvModes[0])]);
   return in.i();
 }
+
+// The parameter vectors of glTexParameter*v / glTexEnv*v: hostile values, or (half the
+// time) a meaningful first value, as an integer and as a float.
+void texture_parameter_vectors(Bytes& in, Buffers* b) {
+  fill_vectors(in, b);
+  if (in.u8() & 1) {
+    b->iv[0] = texture_int(in);
+    b->fv[0] = static_cast<float>(b->iv[0]);
+  }
+}
 float texture_float(Bytes& in) { return in.u8() < 200 ? static_cast<float>(texture_int(in)) : in.f(); }
 
 // With SOFTLIGHT_FUZZ_VERBOSE set, each opcode is printed with the error it left (the
@@ -692,11 +702,7 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
         const GLenum target = texture_target(in);
         const GLenum pname = in.pick(kTexParameterNames, [&] { return in.e(); });
         const bool as_float = in.u8() & 1;
-        fill_vectors(in, b);
-        if (in.u8() & 1) {
-          b->iv[0] = texture_int(in);
-          b->fv[0] = static_cast<float>(b->iv[0]);
-        }
+        texture_parameter_vectors(in, b);
         if (as_float)
           glTexParameterfv(target, pname, b->fv);
         else
@@ -716,11 +722,7 @@ void run_program(Bytes& in, GLUquadric* quad, GLenum type, GLenum format, int wi
         const GLenum target = in.u8() < 240 ? GL_TEXTURE_ENV : in.e();
         const GLenum pname = in.u8() & 1 ? GL_TEXTURE_ENV_COLOR : (in.u8() & 1 ? GL_TEXTURE_ENV_MODE : in.e());
         const bool as_float = in.u8() & 1;
-        fill_vectors(in, b);
-        if (in.u8() & 1) {
-          b->iv[0] = texture_int(in);
-          b->fv[0] = static_cast<float>(b->iv[0]);
-        }
+        texture_parameter_vectors(in, b);
         if (as_float)
           glTexEnvfv(target, pname, b->fv);
         else
