@@ -39,7 +39,7 @@ struct UsageError : std::runtime_error {
 // Flags shared by render, demo and compare; they override the scene's settings.
 struct CommonFlags {
   std::string output;
-  int width = 0, height = 0, threads = -1, tile_size = 0;
+  int width = 0, height = 0, threads = -1, tile_size = 0, batch_kib = 0;
   std::string shading, reflection, viewer, background, gamma;
   bool quiet = false;
   bool energy_conserving = false;
@@ -61,6 +61,10 @@ struct CommonFlags {
         ->check(CLI::Range(0, 1024));
     app->add_option("--tile-size", tile_size, "screen tile side in pixels: 8, 16, 32 or 64 (the image does not change)")
         ->check(CLI::IsMember({8, 16, 32, 64}));
+    app->add_option("--batch-kib", batch_kib,
+                    "memory for transformed vertices and set-up triangles, in KiB (default 24576); bigger scenes "
+                    "are drawn in batches within it (the image does not change)")
+        ->check(CLI::Range(64, 1 << 24));
     app->add_option("--background", background, "background colour R,G,B or R,G,B,A in 0..1");
     app->add_option("--gamma", gamma, "output encoding: linear or srgb")->check(CLI::IsMember({"linear", "srgb"}));
     app->add_flag("--quiet", quiet, "no progress line");
@@ -102,6 +106,7 @@ struct CommonFlags {
     if (height > 0) r.height = height;
     if (threads >= 0) r.threads = threads;
     if (tile_size > 0) r.tile_size = tile_size;
+    if (batch_kib > 0) r.batch_bytes = static_cast<std::size_t>(batch_kib) << 10;
     if (!shading.empty())
       r.shading = shading == "flat" ? ShadingMode::kFlat
                                     : (shading == "gouraud" ? ShadingMode::kGouraud : ShadingMode::kPhong);

@@ -1,6 +1,7 @@
 // Render options shared by every front end, and the shading state of a draw.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <optional>
 
@@ -105,6 +106,10 @@ struct RenderOptions {
   // Side of the screen tiles threads work on, in pixels: 0 for the default (64), or 8,
   // 16, 32 or 64. The image does not depend on this either.
   int tile_size = 0;
+  // Memory the renderer may hold at once for transformed vertices and set-up triangles,
+  // in bytes; 0 for the default (24 MiB). Bigger scenes are drawn in batches of
+  // consecutive triangles within it. The image does not depend on this either.
+  std::size_t batch_bytes = 0;
   Vec4 background{0, 0, 0, 1};  // linear RGBA
   Gamma gamma = Gamma::kLinear;
   PixelFormat format = PixelFormat::kRgba8;  // kRgba32f keeps full precision (values in [0, 1])
@@ -139,6 +144,7 @@ struct RenderOverrides {
   std::optional<Viewer> viewer;
   std::optional<int> threads;
   std::optional<int> tile_size;
+  std::optional<std::size_t> batch_bytes;
   std::optional<Vec4> background;
   std::optional<Gamma> gamma;
   std::optional<bool> two_sided;

@@ -51,10 +51,8 @@ constexpr std::size_t kRetainedMemoryCap = std::size_t(256) << 20;
 // Pending vertices that force a flush, to bound the memory of a long frame.
 constexpr std::size_t kFlushVertexCount = std::size_t(1) << 20;
 // The same for vertices that display lists' retained geometry references. They cost
-// no copy, and every flush is a full pipeline pass, so the bound is far higher; but
-// the pipeline's memory for a frame grows with every vertex in it (about 150 bytes
-// each), so a frame is still split past this many: 4 Mi vertices keep a frame's
-// pipeline memory near 600 MB at the cost of a pass per 4 Mi vertices.
+// no copy, and every flush is a full pipeline pass, so the bound is far higher. (The
+// pipeline bounds its own memory for a frame, drawing it in batches: Frame::batch_bytes.)
 constexpr std::size_t kFlushRetainedVertexCount = std::size_t(1) << 22;
 // Widths and point sizes the rasterizer accepts (GL_*_RANGE queries); larger
 // requests are clamped to the maximum when drawing.

@@ -4,6 +4,7 @@
 // both build Frames; neither holds rendering code of its own.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -200,6 +201,11 @@ struct Frame {
   // Screen tile side in pixels; 0 means kDefaultTileSize (raster/pipeline.hpp lists the
   // sizes allowed: 8, 16, 32, 64). The image does not depend on it.
   int tile_size = 0;
+  // Memory the front half may hold at once for vertex outputs and triangle records, in
+  // bytes; 0 means kDefaultBatchBytes (raster/pipeline.hpp). A frame needing more is
+  // drawn in batches of consecutive triangles, each set up, binned and rasterized
+  // before the next. The image does not depend on it.
+  std::size_t batch_bytes = 0;
 };
 
 // Pixel layouts the pipeline can write (OSMesa's formats among them).

@@ -244,9 +244,30 @@ unsigned outcode(const ClipPlanes& planes, const float* clip) {
 // ---------------------------------------------------------------------------------------
 // Triangle setup and binning.
 
+// A chunk of up to kTrianglesPerChunk consecutive primitives of one draw, and the range
+// [lo, hi) of vertex indices they use.
+struct ChunkDesc {
+  std::uint32_t draw;
+  int first, count;
+  std::uint32_t lo, hi;
+  std::uint32_t group;  // VertexGroup of its batch
+};
+
+// Vertices [lo, hi) of a draw, computed for one batch at `offset` in the batch's arrays.
+struct VertexGroup {
+  std::uint32_t draw, lo, hi;
+  std::size_t offset;
+};
+
+// Consecutive chunks set up, binned and rasterized together, and their vertex groups.
+struct Batch {
+  std::size_t chunk_begin, chunk_end, group_begin, group_end;
+};
+
 struct Chunk {
   std::uint32_t draw = 0;
   int first = 0, count = 0;  // triangles of the draw
+  const VertexGroup* group = nullptr;
   std::vector<Record> records;
   std::vector<FlatRecord> flat;  // flat-shaded draws: one per record
   std::deque<VertexOut> clipped;  // vertices made by clipping (stable addresses)
@@ -447,14 +468,15 @@ void clip_and_setup(const SetupContext& ctx, const ClipPlanes& planes, unsigned 
 
 // Lights the flat faces of a chunk: once per triangle, at the centroid with the
 // geometric face normal, or by taking the provoking vertex's lit colours.
-void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, const VertexOut* verts, int first,
-                 int count, std::vector<FlatColors>& out, ShadeScratch& k) {
+// `verts` holds the draw's vertices from index `lo` on.
+void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, const VertexOut* verts,
+                 std::uint32_t lo, int first, int count, std::vector<FlatColors>& out, ShadeScratch& k) {
   out.resize(count);
   const auto& idx = draw.geometry.indices;
   const int n_verts = vertices_per(draw.geometry.primitive);
   if (!s.lit) {
     for (int t = 0; t < count; ++t) {
-      const VertexOut& pv = verts[idx[n_verts * (first + t) + n_verts - 1]];
+      const VertexOut& pv = verts[idx[n_verts * (first + t) + n_verts - 1] - lo];
       FlatColors& f = out[t];
       for (int c = 0; c < 4; ++c) f.front[c] = f.back[c] = pv.color[c];
       for (int c = 0; c < 3; ++c) f.front_spec[c] = f.back_spec[c] = 0.0f;
@@ -463,7 +485,7 @@ void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, cons
   }
   if (flat_at_vertex(s, draw.geometry.primitive)) {
     for (int t = 0; t < count; ++t) {
-      const VertexOut& pv = verts[idx[n_verts * (first + t) + n_verts - 1]];
+      const VertexOut& pv = verts[idx[n_verts * (first + t) + n_verts - 1] - lo];
       FlatColors& f = out[t];
       std::copy(pv.lit, pv.lit + 4, f.front);
       std::copy(pv.lit_spec, pv.lit_spec + 3, f.front_spec);
@@ -478,9 +500,9 @@ void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, cons
       int n = std::min(ShadeScratch::kCapacity, count - base);
       for (int i = 0; i < n; ++i) {
         const std::uint32_t* tri = &idx[3 * (first + base + i)];
-        const VertexOut& v0 = verts[tri[0]];
-        const VertexOut& v1 = verts[tri[1]];
-        const VertexOut& v2 = verts[tri[2]];
+        const VertexOut& v0 = verts[tri[0] - lo];
+        const VertexOut& v1 = verts[tri[1] - lo];
+        const VertexOut& v2 = verts[tri[2] - lo];
         Vec3 p0{v0.eye[0], v0.eye[1], v0.eye[2]}, p1{v1.eye[0], v1.eye[1], v1.eye[2]},
             p2{v2.eye[0], v2.eye[1], v2.eye[2]};
         Vec3 normal = normalize(cross(p1 - p0, p2 - p0));
@@ -611,10 +633,17 @@ struct Pipeline::Impl {
   ThreadPool pool;
   std::vector<std::unique_ptr<TileScratch>> tile_scratch;
   std::vector<std::unique_ptr<ShadeScratch>> shade_scratch;
-  std::vector<std::vector<VertexOut>> vertices;   // per draw
-  std::vector<std::vector<ScreenVertex>> screen;  // per draw: window positions of unclipped vertices
-  std::vector<std::vector<std::uint8_t>> codes;   // per draw: clip outcodes, kNonFinite
-  std::vector<Chunk> chunks;
+  // The frame's chunks, their batches and the batches' vertex groups.
+  std::vector<ChunkDesc> chunk_descs;
+  std::vector<Batch> batches;
+  std::vector<VertexGroup> groups;
+  // One batch's vertex outputs, window positions of unclipped vertices and clip outcodes
+  // (kNonFinite), group after group.
+  std::vector<VertexOut> vertices;
+  std::vector<ScreenVertex> screen;
+  std::vector<std::uint8_t> codes;
+  std::vector<Chunk> chunks;  // one batch's
+  std::vector<int> run_tiles;
   std::vector<std::vector<FlatColors>> flat_scratch;
   std::vector<std::vector<std::uint8_t>> won_storage;  // per worker: TileScratch::won
 
@@ -622,6 +651,11 @@ struct Pipeline::Impl {
   std::vector<ChunkView> chunk_views;
 
   void render(const Frame& frame, const ColorTarget& color, float* depth);
+  void make_batches(std::size_t budget);
+  template <class Progress>
+  void run_batch(const Frame& frame, const SetupContext& ctx, const ClipPlanes& planes, const Batch& batch,
+                 TileJob& job, bool all_tiles, Progress progress);
+  void encode_float_target(const ColorTarget& t);
 };
 
 Pipeline::Pipeline(int threads) : impl_(std::make_unique<Impl>(threads)) {}
@@ -686,7 +720,11 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   while (static_cast<int>(tile_scratch.size()) < threads)
     tile_scratch.push_back(std::make_unique<TileScratch>());
   flat_scratch.resize(threads);
+  won_storage.resize(static_cast<std::size_t>(threads));
 
+  // Every draw's attributes and indices are checked before anything is drawn, and each
+  // chunk of primitives gets the range of vertices it uses (one pass over the indices).
+  std::size_t chunk_count = 0;
   for (const Draw& d : frame.draws) {
     if (d.state >= frame.states.size()) throw Error("draw refers to a missing state");
     const DrawGeometry& g = d.geometry;
@@ -695,10 +733,30 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
         (!g.texcoords.empty() && g.texcoords.size() != nv) || (!g.tangents.empty() && g.tangents.size() != nv) ||
         g.indices.size() % vertices_per(g.primitive) != 0)
       throw Error("draw has inconsistent vertex attributes");
-    for (std::uint32_t i : g.indices)
-      if (i >= nv) throw Error("draw index out of range");
+    chunk_count += (g.indices.size() / vertices_per(g.primitive) + kTrianglesPerChunk - 1) / kTrianglesPerChunk;
   }
-
+  if (chunk_count > kMaxChunks)
+    throw LimitError("frame has more than " + std::to_string(std::size_t(kMaxChunks) * kTrianglesPerChunk) +
+                     " triangles");
+  chunk_descs.clear();
+  for (std::size_t d = 0; d < frame.draws.size(); ++d) {
+    const DrawGeometry& g = frame.draws[d].geometry;
+    const int per = vertices_per(g.primitive);
+    const int nt = static_cast<int>(g.indices.size() / per);
+    const std::size_t nv = g.vertex_count();
+    for (int b = 0; b < nt; b += kTrianglesPerChunk) {
+      const int count = std::min(kTrianglesPerChunk, nt - b);
+      const std::uint32_t* idx = g.indices.data() + static_cast<std::size_t>(per) * b;
+      std::uint32_t lo = idx[0], hi = idx[0];
+      for (int i = 1; i < per * count; ++i) {
+        lo = std::min(lo, idx[i]);
+        hi = std::max(hi, idx[i]);
+      }
+      if (hi >= nv) throw Error("draw index out of range");
+      chunk_descs.push_back({static_cast<std::uint32_t>(d), b, count, lo, hi + 1, 0});
+    }
+  }
+  make_batches(frame.batch_bytes == 0 ? kDefaultBatchBytes : frame.batch_bytes);
   SetupContext ctx;
   ctx.frame = &frame;
   ctx.target_width = target.width;
@@ -726,62 +784,138 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
       (-guard - vx) * 2.0 / vw - 1.0, (target.width + guard - vx) * 2.0 / vw - 1.0,
       (-guard - vy) * 2.0 / vh - 1.0, (target.height + guard - vy) * 2.0 / vh - 1.0);
 
-  // 1. Vertex stage, in chunks of vertices across all draws. Vertices inside every
-  // clip plane also get their window position here, once, rather than once per
-  // triangle that uses them.
-  vertices.resize(frame.draws.size());
-  screen.resize(frame.draws.size());
-  codes.resize(frame.draws.size());
+  tile_states.clear();
+  for (const DrawState& st : frame.states) tile_states.push_back(tile_state_of(st));
+  TileJob job;
+  job.states = tile_states.data();
+  job.target = target;
+  job.depth = depth;
+  job.tile_size = ctx.tile_size;
+  job.ambient_occlusion = frame.ambient_occlusion;
+  job.depth_only = frame.depth_only;
+  job.tiles_x = ctx.tiles_x;
+  job.output = frame.output;
+  job.clear_color_value = frame.clear_color_value;
+  job.clear_depth_value = frame.clear_depth_value;
+  job.clear_rect = frame.clear_rect;
+  const int tiles_y = (target.height + ctx.tile_size - 1) / ctx.tile_size;
+  const int tile_count = ctx.tiles_x * tiles_y;
+  const bool several = batches.size() > 1;
+  const bool raw_float = several && target.format == TargetFormat::kRgba32f && target.gamma == Gamma::kSrgb;
+  for (std::size_t b = 0; b < batches.size(); ++b) {
+    const bool first = b == 0, last = b + 1 == batches.size();
+    // The first batch clears and visits every tile; later ones only the tiles their
+    // triangles touch (loading and storing a tile again leaves it as it was).
+    job.clear_color = first && frame.clear_color;
+    job.clear_depth = first && frame.clear_depth;
+    job.float_encoded_load = first || !raw_float;
+    job.float_encoded_store = !raw_float;
+    run_batch(frame, ctx, planes, batches[b], job, first, [&](int done, int in_batch) {
+      if (!frame.progress) return;
+      // Tiles of all batches, each batch counting as a whole frame's tiles.
+      const std::int64_t per = tile_count, all = per * static_cast<std::int64_t>(batches.size());
+      const std::int64_t at = per * static_cast<std::int64_t>(b) + (in_batch > 0 ? done * per / in_batch : per);
+      const std::int64_t scale = all > (1 << 30) ? all / (1 << 30) + 1 : 1;  // int range
+      frame.progress(static_cast<int>(at / scale), static_cast<int>(all / scale));
+    });
+    if (last && raw_float) encode_float_target(target);
+  }
+}
+
+// Splits the frame's chunks into batches whose vertex outputs and records fit `budget`
+// bytes (a batch holds at least one chunk whatever its size).
+void Pipeline::Impl::make_batches(std::size_t budget) {
+  constexpr std::size_t kVertexBytes = sizeof(VertexOut) + sizeof(ScreenVertex) + 1;
+  constexpr std::size_t kTriangleBytes = sizeof(Record) + 2 * sizeof(std::uint16_t);
+  batches.clear();
+  groups.clear();
+  Batch cur{0, 0, 0, 0};
+  std::size_t nverts = 0, triangles = 0;
+  for (std::size_t ci = 0; ci < chunk_descs.size(); ++ci) {
+    ChunkDesc& c = chunk_descs[ci];
+    bool extend = cur.group_end > cur.group_begin && groups.back().draw == c.draw;
+    std::size_t added = c.hi - c.lo;
+    if (extend) {
+      const VertexGroup& g = groups.back();
+      added = (std::max(g.hi, c.hi) - std::min(g.lo, c.lo)) - (g.hi - g.lo);
+    }
+    if (cur.chunk_end > cur.chunk_begin &&
+        (nverts + added) * kVertexBytes + (triangles + c.count) * kTriangleBytes > budget) {
+      batches.push_back(cur);
+      cur = {ci, ci, groups.size(), groups.size()};
+      nverts = triangles = 0;
+      extend = false;
+      added = c.hi - c.lo;
+    }
+    if (extend) {
+      VertexGroup& g = groups.back();
+      g.lo = std::min(g.lo, c.lo);
+      g.hi = std::max(g.hi, c.hi);
+    } else {
+      groups.push_back({c.draw, c.lo, c.hi, 0});
+      cur.group_end = groups.size();
+    }
+    c.group = static_cast<std::uint32_t>(groups.size() - 1);
+    nverts += added;
+    triangles += static_cast<std::size_t>(c.count);
+    cur.chunk_end = ci + 1;
+  }
+  batches.push_back(cur);  // the only one, empty, for a frame without primitives
+}
+
+// The front half of one batch (vertex stage, clipping, setup and binning), then the tile
+// stage over the tiles it touches (every tile when `all_tiles`).
+template <class Progress>
+void Pipeline::Impl::run_batch(const Frame& frame, const SetupContext& ctx, const ClipPlanes& planes,
+                               const Batch& batch, TileJob& job, bool all_tiles, Progress progress) {
+  // 1. Vertex stage, in pieces of kVerticesPerChunk across the batch's vertex groups.
+  // Vertices inside every clip plane also get their window position here, once,
+  // rather than once per triangle that uses them.
+  std::size_t total = 0;
+  for (std::size_t gi = batch.group_begin; gi < batch.group_end; ++gi) {
+    groups[gi].offset = total;
+    total += groups[gi].hi - groups[gi].lo;
+  }
+  if (vertices.size() < total) {
+    vertices.resize(total);
+    screen.resize(total);
+    codes.resize(total);
+  }
   struct VertexJob {
-    int draw, begin, end;
+    const VertexGroup* group;
+    std::uint32_t begin, end;
   };
   std::vector<VertexJob> vjobs;
-  for (std::size_t d = 0; d < frame.draws.size(); ++d) {
-    const int nv = static_cast<int>(frame.draws[d].geometry.vertex_count());
-    vertices[d].resize(nv);
-    screen[d].resize(nv);
-    codes[d].resize(nv);
-    for (int b = 0; b < nv; b += kVerticesPerChunk)
-      vjobs.push_back({static_cast<int>(d), b, std::min(nv, b + kVerticesPerChunk)});
-  }
+  for (std::size_t gi = batch.group_begin; gi < batch.group_end; ++gi)
+    for (std::uint32_t v = groups[gi].lo; v < groups[gi].hi; v += kVerticesPerChunk)
+      vjobs.push_back({&groups[gi], v, std::min<std::uint32_t>(groups[gi].hi, v + kVerticesPerChunk)});
   pool.parallel_for(static_cast<int>(vjobs.size()), [&](int j, int worker) {
-    const VertexJob& job = vjobs[j];
-    run_vertices(frame, frame.draws[job.draw], job.begin, job.end, vertices[job.draw].data() + job.begin,
+    const VertexJob& vj = vjobs[j];
+    const std::size_t at = vj.group->offset + (vj.begin - vj.group->lo);
+    VertexOut* v = vertices.data() + at;
+    run_vertices(frame, frame.draws[vj.group->draw], static_cast<int>(vj.begin), static_cast<int>(vj.end), v,
                  *shade_scratch[worker]);
-    const VertexOut* v = vertices[job.draw].data();
-    for (int i = job.begin; i < job.end; ++i) {
+    for (std::uint32_t i = 0; i < vj.end - vj.begin; ++i) {
       bool finite = true;
       for (float f : v[i].clip) finite = finite && std::isfinite(f);
       const unsigned code = finite ? outcode(planes, v[i].clip) : kNonFinite;
-      codes[job.draw][i] = static_cast<std::uint8_t>(code);
-      if (code == 0) screen[job.draw][i] = to_screen(ctx, v[i].clip);
+      codes[at + i] = static_cast<std::uint8_t>(code);
+      if (code == 0) screen[at + i] = to_screen(ctx, v[i].clip);
     }
   });
 
   // 2. Clipping, setup and binning, in chunks of triangles.
-  std::size_t chunk_count = 0;
-  for (const Draw& d : frame.draws)
-    chunk_count += (d.geometry.indices.size() / vertices_per(d.geometry.primitive) + kTrianglesPerChunk - 1) /
-                   kTrianglesPerChunk;
-  if (chunk_count > kMaxChunks)
-    throw LimitError("frame has more than " + std::to_string(std::size_t(kMaxChunks) * kTrianglesPerChunk) +
-                     " triangles");
-  chunks.resize(chunk_count);
-  {
-    std::size_t c = 0;
-    for (std::size_t d = 0; d < frame.draws.size(); ++d) {
-      const DrawGeometry& g = frame.draws[d].geometry;
-      const int nt = static_cast<int>(g.indices.size() / vertices_per(g.primitive));
-      for (int b = 0; b < nt; b += kTrianglesPerChunk) {
-        Chunk& ch = chunks[c++];
-        ch.draw = static_cast<std::uint32_t>(d);
-        ch.first = b;
-        ch.count = std::min(kTrianglesPerChunk, nt - b);
-      }
-    }
+  const std::size_t batch_chunks = batch.chunk_end - batch.chunk_begin;
+  if (chunks.size() < batch_chunks) chunks.resize(batch_chunks);
+  for (std::size_t i = 0; i < batch_chunks; ++i) {
+    const ChunkDesc& c = chunk_descs[batch.chunk_begin + i];
+    chunks[i].draw = c.draw;
+    chunks[i].first = c.first;
+    chunks[i].count = c.count;
+    chunks[i].group = &groups[c.group];
   }
-
-  pool.parallel_for(static_cast<int>(chunks.size()), [&](int ci, int worker) {
+  const int target_height = ctx.target_height;
+  pool.parallel_for(static_cast<int>(batch_chunks), [&](int ci, int worker) {
     Chunk& chunk = chunks[ci];
     chunk.records.clear();
     chunk.flat.clear();
@@ -789,18 +923,22 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
     const Draw& draw = frame.draws[chunk.draw];
     SetupContext local = ctx;
     local.state = &frame.states[draw.state];
-    const VertexOut* verts = vertices[chunk.draw].data();
+    // The group's vertices, from index lo on.
+    const std::uint32_t lo = chunk.group->lo;
+    const VertexOut* verts = vertices.data() + chunk.group->offset;
+    const std::uint8_t* code = codes.data() + chunk.group->offset;
+    const ScreenVertex* sv = screen.data() + chunk.group->offset;
     std::vector<FlatColors>& flat = flat_scratch[worker];
     const bool is_flat = local.state->shading == ShadingMode::kFlat;
     if (is_flat)
-      flat_colors(*local.state, frame.output, draw, verts, chunk.first, chunk.count, flat,
+      flat_colors(*local.state, frame.output, draw, verts, lo, chunk.first, chunk.count, flat,
                   *shade_scratch[worker]);
     const auto& idx = draw.geometry.indices;
     const Primitive prim = draw.geometry.primitive;
     local.polygon = prim == Primitive::kTriangles;
     if (local.state->scissor_test) {
       const WindowRect& r = local.state->scissor;
-      const std::int64_t rx = r.x, ry = r.y, th = target.height;
+      const std::int64_t rx = r.x, ry = r.y, th = target_height;
       local.scissor_x0 = static_cast<int>(std::max<std::int64_t>(local.scissor_x0, rx));
       local.scissor_x1 = static_cast<int>(std::min<std::int64_t>(local.scissor_x1, rx + r.width));
       local.scissor_y0 = static_cast<int>(std::max<std::int64_t>(local.scissor_y0, th - (ry + r.height)));
@@ -815,13 +953,11 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
         clip_and_setup(local, planes, ca | cb | cc, a, b, c, fc, chunk);
     };
     const int n_verts = vertices_per(prim);
-    const std::uint8_t* code = codes[chunk.draw].data();
-    const ScreenVertex* sv = screen[chunk.draw].data();
     for (int t = 0; t < chunk.count; ++t) {
       const std::uint32_t* prim_idx = &idx[n_verts * (chunk.first + t)];
       if (prim == Primitive::kTriangles) {
         // Fast path: all three inside every plane, window positions already known.
-        const std::uint32_t i0 = prim_idx[0], i1 = prim_idx[1], i2 = prim_idx[2];
+        const std::uint32_t i0 = prim_idx[0] - lo, i1 = prim_idx[1] - lo, i2 = prim_idx[2] - lo;
         const unsigned any = code[i0] | code[i1] | code[i2];
         if (any & kNonFinite) continue;
         const FlatColors* fc = is_flat ? &flat[t] : nullptr;
@@ -837,14 +973,12 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
       const VertexOut* v[3] = {};
       bool finite = true;
       for (int k = 0; k < n_verts; ++k) {
-        v[k] = &verts[prim_idx[k]];
+        v[k] = &verts[prim_idx[k] - lo];
         for (float f : v[k]->clip) finite = finite && std::isfinite(f);
       }
       if (!finite) continue;
       const FlatColors* fc = is_flat ? &flat[t] : nullptr;
-      if (prim == Primitive::kTriangles)
-        emit(v[0], v[1], v[2], fc);
-      else if (prim == Primitive::kLines)
+      if (prim == Primitive::kLines)
         expand_line(local, *v[0], *v[1], chunk,
                     [&](const VertexOut* a, const VertexOut* b, const VertexOut* c) { emit(a, b, c, fc); });
       else
@@ -855,46 +989,52 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   });
 
   // 3. Tiles: visibility, shading, store.
-  tile_states.clear();
-  for (const DrawState& st : frame.states) tile_states.push_back(tile_state_of(st));
   chunk_views.clear();
-  for (const Chunk& ch : chunks) {
+  std::size_t records = 0;
+  for (std::size_t i = 0; i < batch_chunks; ++i) {
+    const Chunk& ch = chunks[i];
     if (ch.records.empty()) continue;
+    records += ch.records.size();
     chunk_views.push_back(
         {ch.records.data(), ch.flat.empty() ? nullptr : ch.flat.data(), ch.bin_offsets.data(), ch.bin_items.data(),
          frame.draws[ch.draw].state});
   }
-  TileJob job;
-  job.states = tile_states.data();
   job.chunks = chunk_views.data();
   job.chunk_count = static_cast<int>(chunk_views.size());
-  job.target = target;
-  job.depth = depth;
-  job.tile_size = ctx.tile_size;
-  job.ambient_occlusion = frame.ambient_occlusion;
-  job.depth_only = frame.depth_only;
-  job.tiles_x = ctx.tiles_x;
-  job.output = frame.output;
-  job.clear_color = frame.clear_color;
-  job.clear_depth = frame.clear_depth;
-  job.clear_color_value = frame.clear_color_value;
-  job.clear_depth_value = frame.clear_depth_value;
-  job.clear_rect = frame.clear_rect;
-  // A tile visits at most every record of the frame once.
-  std::size_t records = 0;
-  for (const Chunk& ch : chunks) records += ch.records.size();
-  won_storage.resize(static_cast<std::size_t>(threads));
+  // A tile visits at most every record of the batch once.
+  const int threads = pool.size();
   for (int t = 0; t < threads; ++t) {
     if (won_storage[t].size() < records) won_storage[t].resize(records);
     tile_scratch[t]->won = won_storage[t].data();
   }
-  const int tiles_y = (target.height + ctx.tile_size - 1) / ctx.tile_size;
-  std::atomic<int> tiles_done{0};
+  const int tiles_y = (ctx.target_height + ctx.tile_size - 1) / ctx.tile_size;
   const int tile_count = ctx.tiles_x * tiles_y;
-  pool.parallel_for(tile_count, [&](int tile, int worker) {
-    kRunTile(job, tile, *tile_scratch[worker]);
-    const int done = tiles_done.fetch_add(1, std::memory_order_relaxed) + 1;
-    if (frame.progress) frame.progress(done, tile_count);
+  run_tiles.clear();
+  for (int t = 0; t < tile_count; ++t) {
+    bool touched = all_tiles;
+    for (std::size_t c = 0; c < chunk_views.size() && !touched; ++c)
+      touched = chunk_views[c].bin_offsets[t + 1] > chunk_views[c].bin_offsets[t];
+    if (touched) run_tiles.push_back(t);
+  }
+  std::atomic<int> tiles_done{0};
+  const int in_batch = static_cast<int>(run_tiles.size());
+  pool.parallel_for(in_batch, [&](int i, int worker) {
+    kRunTile(job, run_tiles[i], *tile_scratch[worker]);
+    progress(tiles_done.fetch_add(1, std::memory_order_relaxed) + 1, in_batch);
+  });
+  if (in_batch == 0) progress(0, 0);
+}
+
+// A float sRGB target drawn in several batches holds linear light until the end: the
+// encoding the tile stage's store applies, once, over the whole target.
+void Pipeline::Impl::encode_float_target(const ColorTarget& t) {
+  pool.parallel_for(t.height, [&](int y, int) {
+    float* p = reinterpret_cast<float*>(t.data + y * t.row_stride);
+    for (int x = 0; x < t.width; ++x) {
+      for (int k = 0; k < 3; ++k) p[4 * x + k] = srgb_encode(p[4 * x + k]);
+      if (t.clamp)
+        for (int k = 0; k < 4; ++k) p[4 * x + k] = clamp01(p[4 * x + k]);
+    }
   });
 }
 

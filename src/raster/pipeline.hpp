@@ -25,6 +25,10 @@ constexpr int kSubpixelBits = 8;
 // Vertices may lie this many pixels outside the viewport before triangles are clipped
 // at the guard band (the rest of the clipping is done by the edge functions).
 constexpr float kGuardBandPixels = 16384.0f;
+// Front-half memory per batch of triangles (Frame::batch_bytes): vertex outputs at
+// about 150 bytes a vertex and triangle records at about 100 bytes a triangle. Frames
+// of up to about 100 k triangles are one batch.
+constexpr std::size_t kDefaultBatchBytes = std::size_t{24} << 20;
 
 class Pipeline {
  public:

@@ -118,6 +118,12 @@ struct TileJob {
   Vec4 clear_color_value;
   float clear_depth_value;
   WindowRect clear_rect;
+  // Float targets only (8-bit targets are always loaded and stored encoded, which
+  // round-trips every byte exactly): whether the target holds the target's encoding
+  // (sRGB, clamping) on load, and gets it on store. A frame drawn in several batches
+  // keeps a float target in raw linear light between them and encodes it once at the
+  // end, so that the picture does not depend on the batching.
+  bool float_encoded_load = true, float_encoded_store = true;
 };
 
 // Structure-of-arrays space for one call of the lighting kernel.

@@ -219,7 +219,7 @@ void load_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts
       const std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
       if (t.format == TargetFormat::kRgba32f) {
         std::memcpy(c, row + 16 * x0, 16 * static_cast<std::size_t>(w));
-        if (t.gamma == Gamma::kSrgb)
+        if (t.gamma == Gamma::kSrgb && job.float_encoded_load)
           for (int x = 0; x < w; ++x)
             for (int k = 0; k < 3; ++k) c[x][k] = srgb_decode(c[x][k]);
       } else {
@@ -254,7 +254,8 @@ void load_depth(const TileJob& job, int x0, int y0, int w, int h, TileScratch& t
 
 void store_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts) {
   const ColorTarget& t = job.target;
-  if (t.gamma == Gamma::kSrgb) {
+  const bool raw = t.format == TargetFormat::kRgba32f && !job.float_encoded_store;
+  if (t.gamma == Gamma::kSrgb && !raw) {
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
         for (int k = 0; k < 3; ++k)
@@ -304,7 +305,7 @@ void store_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& t
       case TargetFormat::kRgba32f: {
         float* p = reinterpret_cast<float*>(row) + 4 * x0;
         for (int x = 0; x < w; ++x)
-          for (int k = 0; k < 4; ++k) p[4 * x + k] = t.clamp ? clamp01(c[x][k]) : c[x][k];
+          for (int k = 0; k < 4; ++k) p[4 * x + k] = t.clamp && !raw ? clamp01(c[x][k]) : c[x][k];
         break;
       }
     }

@@ -178,6 +178,7 @@ Image render(const Scene& scene, const RenderOptions& options) {
   frame.clear_color_value = options.background;
   frame.output = options.output;
   frame.tile_size = options.tile_size;
+  frame.batch_bytes = options.batch_bytes;
   // Passes: the normal pass for SSAO, then one colour pass per sample.
   const int passes = (want_ao ? 1 : 0) + (supersample ? options.samples : 1);
   int pass = 0;
@@ -362,6 +363,7 @@ void RenderOverrides::apply_to(RenderOptions& o) const {
   if (viewer) o.viewer = *viewer;
   if (threads) o.threads = *threads;
   if (tile_size) o.tile_size = *tile_size;
+  if (batch_bytes) o.batch_bytes = *batch_bytes;
   if (background) o.background = *background;
   if (gamma) o.gamma = *gamma;
   if (two_sided) o.two_sided = *two_sided;

@@ -34,6 +34,8 @@ ShadowMap render_map(const Frame& camera_frame, const Mat4& world_from_eye, cons
   f.depth_only = true;
   f.clear_color = false;
   f.clip_from_eye = projection;
+  f.tile_size = camera_frame.tile_size;
+  f.batch_bytes = camera_frame.batch_bytes;
   DrawState state;
   state.lit = false;
   state.shading = ShadingMode::kGouraud;

@@ -298,17 +298,19 @@ TEST(Sha256, MatchesTheStandardsExamples) {
 
 class DemoDeterminism : public ::testing::TestWithParam<std::string> {};
 
-// Every demo gives the same PNG bytes for 1 to 8 threads, for every tile size, and on
-// repeated runs.
+// Every demo gives the same PNG bytes for 1 to 8 threads, for every tile size, drawn in
+// batches of the smallest size, and on repeated runs.
 TEST_P(DemoDeterminism, SameBytesForOneToEightThreadsEveryTileSizeAndOnRepeats) {
   const std::string demo = GetParam();
   const fs::path dir = scratch("determinism/" + demo);
   ChildLimits limits;
   limits.timeout_seconds = 120 * kTimeScale;
-  auto render = [&](const std::string& threads, const std::string& tile, const std::string& file) {
+  auto render = [&](const std::string& threads, const std::string& tile, const std::string& file,
+                    const std::string& batch_kib = "") {
     const fs::path out = dir / file;
     std::vector<std::string> args{SOFTLIGHT_CLI, "demo", demo, "-o", out.string(), "--threads", threads, "--quiet"};
     if (!tile.empty()) args.insert(args.end(), {"--tile-size", tile});
+    if (!batch_kib.empty()) args.insert(args.end(), {"--batch-kib", batch_kib});
     const ChildResult r = run_child(args, {}, limits);
     EXPECT_EQ(r.status, 0) << r.output;
     const std::string hash = softlight::test::sha256_hex(slurp(out));
@@ -322,6 +324,7 @@ TEST_P(DemoDeterminism, SameBytesForOneToEightThreadsEveryTileSizeAndOnRepeats) 
   for (int size : {8, 16, 32, 64})
     EXPECT_EQ(render(size == 16 ? "2" : "3", std::to_string(size), "tile.png"), reference)
         << demo << " with tiles of " << size << " pixels";
+  EXPECT_EQ(render("3", "", "batch.png", "64"), reference) << demo << " in batches of 64 KiB";
   EXPECT_EQ(render("3", "", "again.png"), reference) << demo << " repeated";
 }
 
