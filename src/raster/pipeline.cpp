@@ -644,6 +644,7 @@ struct Pipeline::Impl {
   std::vector<std::uint8_t> codes;
   std::vector<Chunk> chunks;  // one batch's
   std::vector<int> run_tiles;
+  std::vector<std::uint32_t> tile_items;  // per tile: records binned to it in the batch
   std::vector<std::vector<FlatColors>> flat_scratch;
   std::vector<std::vector<std::uint8_t>> won_storage;  // per worker: TileScratch::won
 
@@ -805,11 +806,12 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   for (std::size_t b = 0; b < batches.size(); ++b) {
     const bool first = b == 0, last = b + 1 == batches.size();
     // The first batch clears and visits every tile; later ones only the tiles their
-    // triangles touch (loading and storing a tile again leaves it as it was).
+    // triangles touch, and only their depths and the pixels they win.
     job.clear_color = first && frame.clear_color;
     job.clear_depth = first && frame.clear_depth;
     job.float_encoded_load = first || !raw_float;
     job.float_encoded_store = !raw_float;
+    job.whole_tile = first;
     run_batch(frame, ctx, planes, batches[b], job, first, [&](int done, int in_batch) {
       if (!frame.progress) return;
       // Tiles of all batches, each batch counting as a whole frame's tiles.
@@ -876,10 +878,11 @@ void Pipeline::Impl::run_batch(const Frame& frame, const SetupContext& ctx, cons
     groups[gi].offset = total;
     total += groups[gi].hi - groups[gi].lo;
   }
+  // Grown to the size asked for, not doubled: these are the front half's biggest arrays.
   if (vertices.size() < total) {
-    vertices.resize(total);
-    screen.resize(total);
-    codes.resize(total);
+    vertices = std::vector<VertexOut>(total);
+    screen = std::vector<ScreenVertex>(total);
+    codes = std::vector<std::uint8_t>(total);
   }
   struct VertexJob {
     const VertexGroup* group;
@@ -918,6 +921,7 @@ void Pipeline::Impl::run_batch(const Frame& frame, const SetupContext& ctx, cons
   pool.parallel_for(static_cast<int>(batch_chunks), [&](int ci, int worker) {
     Chunk& chunk = chunks[ci];
     chunk.records.clear();
+    chunk.records.reserve(static_cast<std::size_t>(chunk.count));  // one per triangle unless clipped
     chunk.flat.clear();
     chunk.clipped.clear();
     const Draw& draw = frame.draws[chunk.draw];
@@ -1009,13 +1013,15 @@ void Pipeline::Impl::run_batch(const Frame& frame, const SetupContext& ctx, cons
   }
   const int tiles_y = (ctx.target_height + ctx.tile_size - 1) / ctx.tile_size;
   const int tile_count = ctx.tiles_x * tiles_y;
+  // The tiles to run, those with the most triangles first, so that no long tile is
+  // left to the end of the batch while the other threads wait.
   run_tiles.clear();
-  for (int t = 0; t < tile_count; ++t) {
-    bool touched = all_tiles;
-    for (std::size_t c = 0; c < chunk_views.size() && !touched; ++c)
-      touched = chunk_views[c].bin_offsets[t + 1] > chunk_views[c].bin_offsets[t];
-    if (touched) run_tiles.push_back(t);
-  }
+  tile_items.assign(static_cast<std::size_t>(tile_count), 0);
+  for (const ChunkView& c : chunk_views)
+    for (int t = 0; t < tile_count; ++t) tile_items[t] += c.bin_offsets[t + 1] - c.bin_offsets[t];
+  for (int t = 0; t < tile_count; ++t)
+    if (all_tiles || tile_items[t] > 0) run_tiles.push_back(t);
+  std::stable_sort(run_tiles.begin(), run_tiles.end(), [&](int a, int b) { return tile_items[a] > tile_items[b]; });
   std::atomic<int> tiles_done{0};
   const int in_batch = static_cast<int>(run_tiles.size());
   pool.parallel_for(in_batch, [&](int i, int worker) {

@@ -124,6 +124,10 @@ struct TileJob {
   // keeps a float target in raw linear light between them and encodes it once at the
   // end, so that the picture does not depend on the batching.
   bool float_encoded_load = true, float_encoded_store = true;
+  // False for the later batches of a frame: colour is neither loaded nor stored except
+  // for the pixels the batch's triangles win (there is no blending: every other pixel
+  // keeps the colour it has).
+  bool whole_tile = true;
 };
 
 // Structure-of-arrays space for one call of the lighting kernel.

@@ -214,7 +214,7 @@ void load_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts
     }
     float(*c)[4] = ts.color + i;
     const bool all_cleared = job.clear_color && a == 0 && b == w;
-    if (!all_cleared) {
+    if (!all_cleared && job.whole_tile) {
       // Loading undoes the store's encoding for 8-bit targets (exact for linear).
       const std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
       if (t.format == TargetFormat::kRgba32f) {
@@ -252,9 +252,56 @@ void load_depth(const TileJob& job, int x0, int y0, int w, int h, TileScratch& t
   return static_cast<std::uint8_t>(static_cast<int>(c * 255.0f + 0.5f));
 }
 
+// The pixels of a tile row the tile's triangles won (TileJob::whole_tile false): each
+// encoded as store_tile's rows are.
+void store_won_pixels(const TileJob& job, const float (*c)[4], const std::uint32_t* ids, int w,
+                      std::uint8_t* row, int x0, bool raw) {
+  const ColorTarget& t = job.target;
+  for (int x = 0; x < w; ++x) {
+    if (ids[x] == kNoTriangle) continue;
+    float v[4] = {c[x][0], c[x][1], c[x][2], c[x][3]};
+    if (t.gamma == Gamma::kSrgb && !raw)
+      for (int k = 0; k < 3; ++k) v[k] = srgb_encode(v[k]);
+    const int px = x0 + x;
+    switch (t.format) {
+      case TargetFormat::kRgba8:
+        for (int k = 0; k < 4; ++k) row[4 * px + k] = unorm8(v[k]);
+        break;
+      case TargetFormat::kBgra8:
+        row[4 * px] = unorm8(v[2]), row[4 * px + 1] = unorm8(v[1]);
+        row[4 * px + 2] = unorm8(v[0]), row[4 * px + 3] = unorm8(v[3]);
+        break;
+      case TargetFormat::kArgb8:
+        row[4 * px] = unorm8(v[3]), row[4 * px + 1] = unorm8(v[0]);
+        row[4 * px + 2] = unorm8(v[1]), row[4 * px + 3] = unorm8(v[2]);
+        break;
+      case TargetFormat::kRgb8:
+        for (int k = 0; k < 3; ++k) row[3 * px + k] = unorm8(v[k]);
+        break;
+      case TargetFormat::kBgr8:
+        row[3 * px] = unorm8(v[2]), row[3 * px + 1] = unorm8(v[1]), row[3 * px + 2] = unorm8(v[0]);
+        break;
+      case TargetFormat::kRgba32f: {
+        float* p = reinterpret_cast<float*>(row) + 4 * px;
+        for (int k = 0; k < 4; ++k) p[k] = t.clamp && !raw ? clamp01(v[k]) : v[k];
+        break;
+      }
+    }
+  }
+}
+
 void store_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts) {
   const ColorTarget& t = job.target;
   const bool raw = t.format == TargetFormat::kRgba32f && !job.float_encoded_store;
+  if (!job.whole_tile) {
+    for (int y = 0; y < h; ++y) {
+      std::memcpy(job.depth + static_cast<std::size_t>(y0 + y) * t.width + x0, ts.depth + y * kTileStride,
+                  sizeof(float) * static_cast<std::size_t>(w));
+      store_won_pixels(job, ts.color + y * kTileStride, ts.id + y * kTileStride, w,
+                       t.data + (y0 + y) * t.row_stride, x0, raw);
+    }
+    return;
+  }
   if (t.gamma == Gamma::kSrgb && !raw) {
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
