@@ -14,7 +14,7 @@
 namespace softlight::gl {
 
 enum class Op : std::uint16_t {
-  kBegin, kEnd, kVertex, kNormal, kColor, kTexCoord, kMaterial, kCallList, kCallLists,
+  kBegin, kEnd, kVertex, kNormal, kColor, kTexCoord, kMaterial, kCallList, kCallLists, kRetained,
   // Everything from here on is an error between glBegin and glEnd (section 2.6.3).
   kEnable, kDisable, kLight, kLightModel, kColorMaterial, kShadeModel, kHint,
   kMatrixMode, kLoadIdentity, kLoadMatrix, kMultMatrix, kPushMatrix, kPopMatrix,
@@ -23,7 +23,7 @@ enum class Op : std::uint16_t {
   kPolygonMode, kPolygonOffset, kScissor, kPointSize, kLineWidth, kListBase,
   kBindTexture, kTexImage2D, kTexSubImage2D, kTexParameter, kTexEnv,
 };
-constexpr bool allowed_in_begin_end(Op op) { return op <= Op::kCallLists; }
+constexpr bool allowed_in_begin_end(Op op) { return op <= Op::kRetained; }
 
 // One word of a recorded command.
 struct Word {
@@ -40,6 +40,10 @@ void record(Context& c, Op op, std::initializer_list<Word> payload);
 // kNoImage when there is none or the list ran out of memory.
 constexpr std::uint32_t kNoImage = 0xFFFFFFFFu;
 std::uint32_t record_image(Context& c, std::shared_ptr<const std::vector<Vec4>> image);
+
+// Adds compiled geometry to the list being compiled as one Op::kRetained command;
+// false, recording nothing, when list memory has no room for it.
+bool record_block(Context& c, std::shared_ptr<const RetainedBlock> block);
 
 // Records the command when a list is being compiled, and returns from the calling
 // entry point unless the command must also be executed.
@@ -97,6 +101,9 @@ void assemble_retained(RetainedBlock& b);
 // Issues a display list's retained block as executing its commands would; false,
 // having changed nothing, when the current state needs the commands themselves.
 bool draw_retained(Context& c, const std::shared_ptr<const RetainedBlock>& block);
+// Issues a block compiled from vertex arrays through the commands its elements stand
+// for (glBegin, the attributes and glVertex of each element, glEnd).
+void replay_elements(Context& c, const RetainedBlock& block);
 void list_base(Context& c, GLuint base);
 // Texturing (texture.cpp). `rgba` is the unpacked pixel data (width * height RGBA
 // values, rows bottom to top) or null.

@@ -122,6 +122,11 @@ struct RetainedBlock {
   // last); GL_QUADS splits differently under flat shading, so it keeps both orders.
   std::vector<std::uint32_t> indices;
   std::vector<std::uint32_t> flat_indices;
+  // Blocks compiled from vertex arrays (glDrawArrays, glDrawElements) have no commands
+  // in their list: the vertex of each element in order, to replay them as commands
+  // (elements_in_indices: the same as `indices`, and left empty).
+  std::vector<std::uint32_t> order;
+  bool elements_in_indices = false;
   // The current values the block's commands leave behind.
   bool sets_normal = false, sets_color = false, sets_texcoord = false;
   Vec3 last_normal{0, 0, 1};
@@ -129,7 +134,8 @@ struct RetainedBlock {
   Vec4 last_texcoord{0, 0, 0, 1};
   std::size_t bytes() const {
     return positions.size() * sizeof(Vec4) + normals.size() * sizeof(Vec3) + colors.size() * sizeof(Vec4) +
-           texcoords.size() * sizeof(Vec2) + (indices.size() + flat_indices.size()) * sizeof(std::uint32_t);
+           texcoords.size() * sizeof(Vec2) +
+           (indices.size() + flat_indices.size() + order.size()) * sizeof(std::uint32_t);
   }
 };
 
@@ -191,8 +197,12 @@ struct DisplayList {
   // list was compiled; commands refer to them by index.
   std::vector<std::shared_ptr<const std::vector<Vec4>>> images;
   std::size_t image_bytes = 0;
+  // Geometry of glDrawArrays / glDrawElements compiled into the list (Op::kRetained
+  // refers to it by index).
+  std::vector<std::shared_ptr<const RetainedBlock>> blocks;
+  std::size_t block_bytes = 0;
   // What the list counts against kListMemoryCap.
-  std::size_t bytes() const { return words.size() * sizeof(std::uint32_t) + image_bytes; }
+  std::size_t bytes() const { return words.size() * sizeof(std::uint32_t) + image_bytes + block_bytes; }
 };
 
 // The display lists of a context, shared by contexts created with a share list.
@@ -337,6 +347,8 @@ struct Context {
   std::vector<std::uint32_t> compiling_words;
   std::vector<std::shared_ptr<const std::vector<Vec4>>> compiling_images;
   std::size_t compiling_image_bytes = 0;
+  std::vector<std::shared_ptr<const RetainedBlock>> compiling_blocks;
+  std::size_t compiling_block_bytes = 0;
   bool compiling_overflowed = false;
   int list_depth = 0;  // nesting of glCallList execution
   // Bytes of lists the outermost list being called has replayed, nested lists

@@ -11,13 +11,21 @@
 
 namespace softlight::gl {
 
+namespace {
+
+// Bytes of the list being compiled so far.
+std::size_t compiling_bytes(const Context& c) {
+  return c.compiling_words.size() * sizeof(std::uint32_t) + c.compiling_image_bytes + c.compiling_block_bytes;
+}
+
+}  // namespace
+
 void record(Context& c, Op op, std::initializer_list<Word> payload) {
   if (c.compiling_overflowed) return;
   const std::size_t bytes = (1 + payload.size()) * sizeof(std::uint32_t);
   {
     std::lock_guard<std::mutex> lock(c.list_store->mutex);
-    const std::size_t in_progress = c.compiling_words.size() * sizeof(std::uint32_t) + c.compiling_image_bytes;
-    if (c.list_store->bytes + in_progress + bytes > kListMemoryCap) {
+    if (c.list_store->bytes + compiling_bytes(c) + bytes > kListMemoryCap) {
       c.compiling_overflowed = true;
       c.set_error(GL_OUT_OF_MEMORY);
       return;
@@ -32,8 +40,7 @@ std::uint32_t record_image(Context& c, std::shared_ptr<const std::vector<Vec4>> 
   const std::size_t bytes = image->size() * sizeof(Vec4);
   {
     std::lock_guard<std::mutex> lock(c.list_store->mutex);
-    const std::size_t in_progress = c.compiling_words.size() * sizeof(std::uint32_t) + c.compiling_image_bytes;
-    if (c.list_store->bytes + in_progress + bytes > kListMemoryCap) {
+    if (c.list_store->bytes + compiling_bytes(c) + bytes > kListMemoryCap) {
       c.compiling_overflowed = true;
       c.set_error(GL_OUT_OF_MEMORY);
       return kNoImage;
@@ -42,6 +49,21 @@ std::uint32_t record_image(Context& c, std::shared_ptr<const std::vector<Vec4>> 
   c.compiling_images.push_back(std::move(image));
   c.compiling_image_bytes += bytes;
   return static_cast<std::uint32_t>(c.compiling_images.size() - 1);
+}
+
+bool record_block(Context& c, std::shared_ptr<const RetainedBlock> block) {
+  if (c.compiling_overflowed) return false;
+  const std::size_t bytes = block->bytes();
+  {
+    std::lock_guard<std::mutex> lock(c.list_store->mutex);
+    // Room for the block and its command word.
+    if (c.list_store->bytes + compiling_bytes(c) + bytes + 2 * sizeof(std::uint32_t) > kListMemoryCap) return false;
+  }
+  const auto index = static_cast<std::uint32_t>(c.compiling_blocks.size());
+  c.compiling_blocks.push_back(std::move(block));
+  c.compiling_block_bytes += bytes;
+  record(c, Op::kRetained, {W(index)});
+  return true;
 }
 
 namespace {
@@ -177,6 +199,11 @@ void execute(Context& c, const DisplayList& list) {
         begin(c, a[0]);
         break;
       case Op::kEnd: end(c); break;
+      case Op::kRetained: {
+        const std::shared_ptr<const RetainedBlock>& block = list.blocks[a[0]];
+        if (!draw_retained(c, block)) replay_elements(c, *block);
+        break;
+      }
       case Op::kVertex: vertex(c, {f(0), f(1), f(2), f(3)}); break;
       case Op::kNormal: set_normal(c, {f(0), f(1), f(2)}); break;
       case Op::kColor: set_color(c, {f(0), f(1), f(2), f(3)}); break;
@@ -378,6 +405,8 @@ void glNewList(Context& c, GLuint list, GLenum mode) {
   c.compiling_words.clear();
   c.compiling_images.clear();
   c.compiling_image_bytes = 0;
+  c.compiling_blocks.clear();
+  c.compiling_block_bytes = 0;
   c.compiling_overflowed = false;
 }
 
@@ -388,6 +417,8 @@ void glEndList(Context& c) {
   list->words.shrink_to_fit();
   list->images = std::move(c.compiling_images);
   list->image_bytes = c.compiling_image_bytes;
+  list->blocks = std::move(c.compiling_blocks);
+  list->block_bytes = c.compiling_block_bytes;
   std::size_t other_bytes = 0;
   {
     std::lock_guard<std::mutex> lock(c.list_store->mutex);
@@ -416,6 +447,8 @@ void glEndList(Context& c) {
   c.compiling_words = {};
   c.compiling_images = {};
   c.compiling_image_bytes = 0;
+  c.compiling_blocks = {};
+  c.compiling_block_bytes = 0;
   c.compiling_list = 0;
   c.compiling_mode = 0;
   c.compiling_overflowed = false;
@@ -435,8 +468,7 @@ void glCallLists(Context& c, GLsizei n, GLenum type, const GLvoid* lists) {
     // The names are stored; the list base is added when the list runs.
     if (!c.compiling_overflowed) {
       std::lock_guard<std::mutex> lock(c.list_store->mutex);
-      const std::size_t bytes =
-          (1 + names.size() + c.compiling_words.size()) * sizeof(std::uint32_t) + c.compiling_image_bytes;
+      const std::size_t bytes = (1 + names.size()) * sizeof(std::uint32_t) + compiling_bytes(c);
       if (names.size() > 0xFFFF || c.list_store->bytes + bytes > kListMemoryCap) {
         c.compiling_overflowed = true;
         c.set_error(GL_OUT_OF_MEMORY);

@@ -309,15 +309,35 @@ std::vector<std::uint32_t> merge_equal_vertices(RetainedBlock& b) {
 
 }  // namespace
 
-void assemble_retained(RetainedBlock& b) {
-  const auto n = static_cast<std::uint32_t>(b.positions.size());
-  const std::vector<std::uint32_t> remap = merge_equal_vertices(b);
-  auto seq = [&remap](std::uint32_t i) { return remap[i]; };
+namespace {
+
+// A retained block's primitive and index lists for the vertex sequence `order` (the
+// block's vertex of each recorded vertex in turn).
+void index_retained(RetainedBlock& b, const std::vector<std::uint32_t>& order) {
+  const auto n = static_cast<std::uint32_t>(order.size());
+  auto seq = [&order](std::uint32_t i) { return order[i]; };
   b.primitive = primitive_of(b.mode);
   b.indices.clear();
   b.flat_indices.clear();
   fill_only_indices(b.mode, n, seq, false, b.indices);
   if (b.mode == GL_QUADS) fill_only_indices(b.mode, n, seq, true, b.flat_indices);
+}
+
+}  // namespace
+
+void assemble_retained(RetainedBlock& b) { index_retained(b, merge_equal_vertices(b)); }
+
+void replay_elements(Context& c, const RetainedBlock& b) {
+  begin(c, b.mode);
+  for (std::uint32_t v : b.elements_in_indices ? b.indices : b.order) {
+    if (b.sets_normal) set_normal(c, b.normals[v]);
+    if (b.sets_color) set_color(c, b.colors[v]);
+    if (b.sets_texcoord) set_texcoord(c, {b.texcoords[v].x, b.texcoords[v].y, 0.0f, 1.0f});
+    vertex(c, b.positions[v]);
+  }
+  // Vertices take (s, t) only; r and q of the last element stay current.
+  if (b.sets_texcoord) set_texcoord(c, b.last_texcoord);
+  end(c);
 }
 
 bool draw_retained(Context& c, const std::shared_ptr<const RetainedBlock>& block) {
@@ -704,13 +724,93 @@ void glArrayElement(Context& c, GLint i) {
 }
 
 namespace {
+
+// Compiles elements seq(0..count-1) of the arrays into the list being compiled as one
+// retained block, each element's attributes fetched once: the block that recording the
+// elements as commands (glBegin, each element's attributes and vertex, glEnd) would
+// make when the list ends, without holding every element's commands and attributes
+// meanwhile (a 1 M-triangle mesh compiled 250 MB that way). False, having recorded
+// nothing, when the elements are better recorded as commands: no vertex array, an
+// index beyond GLint (issues nothing), an index range much wider than the elements, or
+// no room in list memory.
+template <class Seq>
+bool compile_elements(Context& c, GLenum mode, GLsizei count, Seq seq) {
+  if (!have_vertices(c) || count <= 0 || c.compiling_overflowed) return false;
+  std::uint32_t lo = 0xFFFFFFFFu, hi = 0;
+  for (GLsizei k = 0; k < count; ++k) {
+    const std::uint32_t i = seq(k);
+    lo = std::min(lo, i);
+    hi = std::max(hi, i);
+  }
+  if (hi > 0x7FFFFFFFu) return false;
+  const std::uint64_t range = std::uint64_t(hi) - lo + 1;
+  if (range > 4 * std::uint64_t(count) + 65536) return false;
+  auto b = std::make_shared<RetainedBlock>();
+  b->mode = mode;
+  b->sets_normal = c.normal_array.enabled;
+  b->sets_color = c.color_array.enabled;
+  b->sets_texcoord = c.texcoord_array.enabled;
+  // Each element's first occurrence becomes a vertex, in the order of the elements, as
+  // recording them would have kept it.
+  constexpr std::uint32_t kUnseen = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> vertex_of(range, kUnseen);
+  b->order.resize(static_cast<std::size_t>(count));
+  // Sized once (a mesh's vertices are mostly distinct), not grown by doubling.
+  const std::size_t most = std::min<std::uint64_t>(range, static_cast<std::uint64_t>(count));
+  b->positions.reserve(most);
+  if (b->sets_normal) b->normals.reserve(most);
+  if (b->sets_color) b->colors.reserve(most);
+  if (b->sets_texcoord) b->texcoords.reserve(most);
+  for (GLsizei k = 0; k < count; ++k) {
+    const std::uint32_t i = seq(k);
+    std::uint32_t& v = vertex_of[i - lo];
+    if (v == kUnseen) {
+      v = static_cast<std::uint32_t>(b->positions.size());
+      const Element e = element(c, static_cast<GLint>(i));
+      b->positions.push_back(e.position);
+      if (b->sets_normal) b->normals.push_back(e.normal);
+      if (b->sets_color) b->colors.push_back(e.color);
+      if (b->sets_texcoord) b->texcoords.push_back({e.texcoord.x, e.texcoord.y});
+    }
+    b->order[static_cast<std::size_t>(k)] = v;
+  }
+  vertex_of = {};
+  const Element last = element(c, static_cast<GLint>(seq(count - 1)));
+  b->last_normal = last.normal;
+  b->last_color = last.color;
+  b->last_texcoord = last.texcoord;
+  // Elements whose attributes are equal bit for bit become one vertex, as they would.
+  const std::vector<std::uint32_t> remap = merge_equal_vertices(*b);
+  for (std::uint32_t& v : b->order) v = remap[v];
+  // Independent triangles, lines or points of whole primitives list their elements as
+  // they come: the order serves as the indices.
+  const int per = mode == GL_TRIANGLES ? 3 : (mode == GL_LINES ? 2 : (mode == GL_POINTS ? 1 : 0));
+  if (per > 0 && count % per == 0) {
+    b->primitive = primitive_of(mode);
+    b->indices = std::move(b->order);
+    b->order = {};
+    b->elements_in_indices = true;
+  } else {
+    index_retained(*b, b->order);
+  }
+  b->positions.shrink_to_fit();
+  b->normals.shrink_to_fit();
+  b->colors.shrink_to_fit();
+  b->texcoords.shrink_to_fit();
+  b->indices.shrink_to_fit();
+  b->flat_indices.shrink_to_fit();
+  return record_block(c, std::move(b));
+}
+
 // Draws elements seq(0..count-1) of the arrays as primitives of `mode`.
 template <class Seq>
 void draw_elements(Context& c, GLenum mode, GLsizei count, Seq seq) {
   if (c.recording()) {
-    record(c, Op::kBegin, {W(mode)});
-    for (GLsizei k = 0; k < count; ++k) record_element(c, static_cast<GLint>(seq(k)));
-    record(c, Op::kEnd, {});
+    if (!compile_elements(c, mode, count, seq)) {
+      record(c, Op::kBegin, {W(mode)});
+      for (GLsizei k = 0; k < count; ++k) record_element(c, static_cast<GLint>(seq(k)));
+      record(c, Op::kEnd, {});
+    }
     if (!c.executing()) return;
   }
   if (!have_vertices(c) || count == 0) return;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "gl/gl_fixture.hpp"
@@ -311,6 +312,174 @@ TEST(GlRetainedLists, CurrentValuesAfterReplayAreTheLastOnes) {
   GLfloat diffuse[4];
   glGetMaterialfv(GL_FRONT, GL_DIFFUSE, diffuse);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(diffuse[i], expect_color[i]);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+// A 5 x 4 grid of vertices with a normal, colour and (s, t, r, q) texture coordinate
+// each, as arrays, drawn in `mode` by glDrawElements over `count` of its indices (a
+// zig-zag through the grid) or by glDrawArrays.
+struct ArrayGrid {
+  std::vector<float> positions, normals, colors, texcoords;
+  std::vector<GLuint> indices;
+  ArrayGrid() {
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 5; ++x) {
+        positions.insert(positions.end(), {-0.5f + 0.25f * x, -0.45f + 0.3f * y + 0.02f * x, -0.05f * y});
+        normals.insert(normals.end(), {0.1f * x - 0.2f, 0.1f * y - 0.15f, 1.0f});
+        colors.insert(colors.end(), {0.2f * x, 0.3f * y, 1.0f - 0.1f * x, 1.0f});
+        texcoords.insert(texcoords.end(), {0.25f * x, 0.3f * y, 0.5f, 2.0f});
+      }
+    // Each row pair as a zig-zag (top, bottom, top, ...), so every mode draws something.
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 5; ++x) indices.insert(indices.end(), {GLuint(y * 5 + x), GLuint((y + 1) * 5 + x)});
+  }
+};
+
+// Compiled into a list, glDrawArrays and glDrawElements record what glBegin, one
+// glArrayElement per element and glEnd would (GL 2.1 section 5.4): issued immediately,
+// outside a list, the block is those commands, the reference the list must match
+// (an immediate glDrawElements leaves the current values indeterminate instead).
+void array_block(const ArrayGrid& g, GLenum mode, GLsizei count, bool draw_arrays) {
+  GLint compiling = 0;
+  glGetIntegerv(GL_LIST_INDEX, &compiling);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, g.positions.data());
+  glNormalPointer(GL_FLOAT, 0, g.normals.data());
+  glColorPointer(4, GL_FLOAT, 0, g.colors.data());
+  glTexCoordPointer(4, GL_FLOAT, 0, g.texcoords.data());
+  if (!compiling) {
+    glBegin(mode);
+    for (GLsizei k = 0; k < count; ++k) glArrayElement(draw_arrays ? k : static_cast<GLint>(g.indices[k]));
+    glEnd();
+  } else if (draw_arrays) {
+    glDrawArrays(mode, 0, count);
+  } else {
+    glDrawElements(mode, count, GL_UNSIGNED_INT, g.indices.data());
+  }
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+}
+
+// glDrawElements and glDrawArrays compiled into a list become retained geometry
+// without commands of their own; replayed under any state, and through the commands
+// their elements stand for when the state needs those (outlines), they draw what the
+// arrays drew. (Inside glBegin/glEnd the arrays themselves draw nothing, an error, while
+// the list's elements join the open primitive: StateAtReplayDecides covers that.)
+TEST(GlRetainedLists, VertexArraysInEveryModeUnderAnyStateAtReplay) {
+  static const ArrayGrid grid;
+  for (GLenum mode : {GL_POINTS, GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP, GL_TRIANGLES, GL_TRIANGLE_STRIP,
+                      GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON})
+    for (GLsizei count : {GLsizei(28), GLsizei(30)}) {  // 30: whole triangles, lines and quads; 28 leaves some over
+      SCOPED_TRACE("mode " + std::to_string(mode) + ", " + std::to_string(count) + " elements");
+      expect_same_pictures(
+          [&](const std::function<void(int)>& draw) {
+            glTranslatef(0, 0, -1.5f);
+            glPointSize(3);
+            draw(0);
+            glShadeModel(GL_FLAT);
+            glTranslatef(0.05f, 0.1f, -0.1f);
+            draw(1);
+            glShadeModel(GL_SMOOTH);
+            glEnable(GL_COLOR_MATERIAL);
+            glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+            glTranslatef(-0.1f, -0.05f, -0.1f);
+            draw(0);
+            // Outlines go through the elements' commands: colours, normals and all.
+            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+            glTranslatef(0.1f, -0.1f, -0.2f);
+            draw(0);
+            glDisable(GL_COLOR_MATERIAL);
+            glTranslatef(0.05f, 0.05f, 0);
+            draw(1);
+            glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_FRONT_AND_BACK);
+            draw(1);
+            glDisable(GL_CULL_FACE);
+          },
+          {[count, mode] { array_block(grid, mode, count, false); },
+           [count, mode] { array_block(grid, mode, count, true); }});
+    }
+}
+
+TEST(GlRetainedLists, VertexArraysLeaveTheLastElementsValuesCurrent) {
+  static const ArrayGrid grid;
+  GlContext gl(kSide, kSide);
+  setup_view();
+  glNewList(1, GL_COMPILE);
+  array_block(grid, GL_TRIANGLE_STRIP, 30, false);
+  glEndList();
+  GLfloat expect[3][4], got[3][4];
+  array_block(grid, GL_TRIANGLE_STRIP, 30, false);
+  glGetFloatv(GL_CURRENT_NORMAL, expect[0]);
+  glGetFloatv(GL_CURRENT_COLOR, expect[1]);
+  glGetFloatv(GL_CURRENT_TEXTURE_COORDS, expect[2]);
+  glNormal3f(0, 0, 1);
+  glColor3f(0, 0, 0);
+  glTexCoord4f(0, 0, 0, 1);
+  glCallList(1);
+  glGetFloatv(GL_CURRENT_NORMAL, got[0]);
+  glGetFloatv(GL_CURRENT_COLOR, got[1]);
+  glGetFloatv(GL_CURRENT_TEXTURE_COORDS, got[2]);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(got[0][i], expect[0][i]) << i;
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(got[1][i], expect[1][i]) << i;
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(got[2][i], expect[2][i]) << i;
+  EXPECT_EQ(got[2][3], 2.0f);  // q of the last element, which vertices do not keep
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+// A mesh whose elements, recorded one by one as commands (normal, colour, vertex),
+// would overflow list memory fits as retained geometry: each vertex is kept once.
+TEST(GlRetainedLists, AMeshBiggerThanListMemoryAsCommandsCompilesAsGeometry) {
+  constexpr int kGrid = 1000;  // 10^6 vertices, 6 x 999^2 = 6 M elements
+  std::vector<float> positions, normals, colors;
+  positions.reserve(3 * kGrid * kGrid);
+  for (int y = 0; y < kGrid; ++y)
+    for (int x = 0; x < kGrid; ++x) {
+      positions.insert(positions.end(), {-0.5f + float(x) / kGrid, -0.5f + float(y) / kGrid, 0.0f});
+      normals.insert(normals.end(), {0, 0, 1});
+      colors.insert(colors.end(), {float(x) / kGrid, float(y) / kGrid, 0.5f, 1.0f});
+    }
+  std::vector<GLuint> indices;
+  indices.reserve(6u * (kGrid - 1) * (kGrid - 1));
+  for (int y = 0; y + 1 < kGrid; ++y)
+    for (int x = 0; x + 1 < kGrid; ++x) {
+      const GLuint a = GLuint(y * kGrid + x), b = a + 1, c = a + kGrid, d = c + 1;
+      indices.insert(indices.end(), {a, b, d, a, d, c});
+    }
+  // As commands: 6 M elements x 14 words (normal 4, colour 5, vertex 5) = 336 MB.
+  static_assert(6ull * 999 * 999 * 14 * 4 > (256ull << 20));
+  GlContext gl(kSide, kSide);
+  setup_view();
+  glDisable(GL_LIGHTING);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, positions.data());
+  glNormalPointer(GL_FLOAT, 0, normals.data());
+  glColorPointer(4, GL_FLOAT, 0, colors.data());
+  glNewList(1, GL_COMPILE);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, indices.data());
+  glEndList();
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+  positions = {};  // the list holds its own copy
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glTranslatef(0, 0, -1.5f);
+  glCallList(1);
+  // The sheet's colour at the centre of the view: (0.5, 0.5, 0.5) from the colours.
+  const std::array<int, 4> centre = gl.rgba(kSide / 2, kSide / 2);
+  EXPECT_NEAR(centre[0], 128, 2);
+  EXPECT_NEAR(centre[1], 128, 2);
+  EXPECT_NEAR(centre[2], 128, 2);
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
