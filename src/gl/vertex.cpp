@@ -745,6 +745,11 @@ bool compile_elements(Context& c, GLenum mode, GLsizei count, Seq seq) {
   if (hi > 0x7FFFFFFFu) return false;
   const std::uint64_t range = std::uint64_t(hi) - lo + 1;
   if (range > 4 * std::uint64_t(count) + 65536) return false;
+  // What building the block needs at least (its order or indices, a position per
+  // distinct element, the element-to-vertex table) must fit in list memory: the
+  // commands then run out of it the way they always have.
+  const std::uint64_t least = 4 * std::uint64_t(count) + sizeof(Vec4) * std::min<std::uint64_t>(range, count) + 4 * range;
+  if (least > kListMemoryCap) return false;
   auto b = std::make_shared<RetainedBlock>();
   b->mode = mode;
   b->sets_normal = c.normal_array.enabled;
