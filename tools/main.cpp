@@ -62,7 +62,7 @@ struct CommonFlags {
     app->add_option("--tile-size", tile_size, "screen tile side in pixels: 8, 16, 32 or 64 (the image does not change)")
         ->check(CLI::IsMember({8, 16, 32, 64}));
     app->add_option("--batch-kib", batch_kib,
-                    "memory for transformed vertices and set-up triangles, in KiB (default 65536); bigger scenes "
+                    "memory for transformed vertices and set-up triangles, in KiB (default 98304); bigger scenes "
                     "are drawn in batches within it (the image does not change)")
         ->check(CLI::Range(64, 1 << 24));
     app->add_option("--background", background, "background colour R,G,B or R,G,B,A in 0..1");

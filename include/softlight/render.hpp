@@ -107,7 +107,7 @@ struct RenderOptions {
   // 16, 32 or 64. The image does not depend on this either.
   int tile_size = 0;
   // Memory the renderer may hold at once for transformed vertices and set-up triangles,
-  // in bytes; 0 for the default (64 MiB). Bigger scenes are drawn in batches of
+  // in bytes; 0 for the default (96 MiB). Bigger scenes are drawn in batches of
   // consecutive triangles within it. The image does not depend on this either.
   std::size_t batch_bytes = 0;
   Vec4 background{0, 0, 0, 1};  // linear RGBA

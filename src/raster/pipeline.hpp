@@ -27,9 +27,9 @@ constexpr int kSubpixelBits = 8;
 constexpr float kGuardBandPixels = 16384.0f;
 // Front-half memory per batch of triangles (Frame::batch_bytes): vertex outputs at
 // about 150 bytes a vertex and triangle records at about 100 bytes a triangle. Frames
-// of up to about 250 k triangles are one batch; each further batch costs a visit of
+// of up to about 500 k triangles are one batch; each further batch costs a visit of
 // the tiles it touches (docs/performance.md has the trade measured).
-constexpr std::size_t kDefaultBatchBytes = std::size_t{64} << 20;
+constexpr std::size_t kDefaultBatchBytes = std::size_t{96} << 20;
 
 class Pipeline {
  public:
