@@ -1021,7 +1021,11 @@ void Pipeline::Impl::run_batch(const Frame& frame, const SetupContext& ctx, cons
     for (int t = 0; t < tile_count; ++t) tile_items[t] += c.bin_offsets[t + 1] - c.bin_offsets[t];
   for (int t = 0; t < tile_count; ++t)
     if (all_tiles || tile_items[t] > 0) run_tiles.push_back(t);
-  std::stable_sort(run_tiles.begin(), run_tiles.end(), [&](int a, int b) { return tile_items[a] > tile_items[b]; });
+  // (std::sort with the tile as the tie-break: std::stable_sort's buffer trips a
+  // sanitizer false positive with clang and libstdc++ 12.)
+  std::sort(run_tiles.begin(), run_tiles.end(), [&](int a, int b) {
+    return tile_items[a] != tile_items[b] ? tile_items[a] > tile_items[b] : a < b;
+  });
   std::atomic<int> tiles_done{0};
   const int in_batch = static_cast<int>(run_tiles.size());
   pool.parallel_for(in_batch, [&](int i, int worker) {
