@@ -124,9 +124,8 @@ struct RetainedBlock {
   std::vector<std::uint32_t> flat_indices;
   // Blocks compiled from vertex arrays (glDrawArrays, glDrawElements) have no commands
   // in their list: the vertex of each element in order, to replay them as commands
-  // (elements_in_indices: the same as `indices`, and left empty).
+  // (left empty when it would be the same as `indices`).
   std::vector<std::uint32_t> order;
-  bool elements_in_indices = false;
   // The current values the block's commands leave behind.
   bool sets_normal = false, sets_color = false, sets_texcoord = false;
   Vec3 last_normal{0, 0, 1};

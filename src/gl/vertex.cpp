@@ -329,7 +329,7 @@ void assemble_retained(RetainedBlock& b) { index_retained(b, merge_equal_vertice
 
 void replay_elements(Context& c, const RetainedBlock& b) {
   begin(c, b.mode);
-  for (std::uint32_t v : b.elements_in_indices ? b.indices : b.order) {
+  for (std::uint32_t v : b.order.empty() ? b.indices : b.order) {
     if (b.sets_normal) set_normal(c, b.normals[v]);
     if (b.sets_color) set_color(c, b.colors[v]);
     if (b.sets_texcoord) set_texcoord(c, {b.texcoords[v].x, b.texcoords[v].y, 0.0f, 1.0f});
@@ -794,7 +794,6 @@ bool compile_elements(Context& c, GLenum mode, GLsizei count, Seq seq) {
     b->primitive = primitive_of(mode);
     b->indices = std::move(b->order);
     b->order = {};
-    b->elements_in_indices = true;
   } else {
     index_retained(*b, b->order);
   }

@@ -809,7 +809,6 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
     // triangles touch, and only their depths and the pixels they win.
     job.clear_color = first && frame.clear_color;
     job.clear_depth = first && frame.clear_depth;
-    job.float_encoded_load = first || !raw_float;
     job.float_encoded_store = !raw_float;
     job.whole_tile = first;
     run_batch(frame, ctx, planes, batches[b], job, first, [&](int done, int in_batch) {
@@ -917,7 +916,6 @@ void Pipeline::Impl::run_batch(const Frame& frame, const SetupContext& ctx, cons
     chunks[i].count = c.count;
     chunks[i].group = &groups[c.group];
   }
-  const int target_height = ctx.target_height;
   pool.parallel_for(static_cast<int>(batch_chunks), [&](int ci, int worker) {
     Chunk& chunk = chunks[ci];
     chunk.records.clear();
@@ -942,7 +940,7 @@ void Pipeline::Impl::run_batch(const Frame& frame, const SetupContext& ctx, cons
     local.polygon = prim == Primitive::kTriangles;
     if (local.state->scissor_test) {
       const WindowRect& r = local.state->scissor;
-      const std::int64_t rx = r.x, ry = r.y, th = target_height;
+      const std::int64_t rx = r.x, ry = r.y, th = ctx.target_height;
       local.scissor_x0 = static_cast<int>(std::max<std::int64_t>(local.scissor_x0, rx));
       local.scissor_x1 = static_cast<int>(std::min<std::int64_t>(local.scissor_x1, rx + r.width));
       local.scissor_y0 = static_cast<int>(std::max<std::int64_t>(local.scissor_y0, th - (ry + r.height)));

@@ -118,12 +118,12 @@ struct TileJob {
   Vec4 clear_color_value;
   float clear_depth_value;
   WindowRect clear_rect;
-  // Float targets only (8-bit targets are always loaded and stored encoded, which
-  // round-trips every byte exactly): whether the target holds the target's encoding
-  // (sRGB, clamping) on load, and gets it on store. A frame drawn in several batches
-  // keeps a float target in raw linear light between them and encodes it once at the
-  // end, so that the picture does not depend on the batching.
-  bool float_encoded_load = true, float_encoded_store = true;
+  // Float targets only: whether the store applies the target's encoding (sRGB,
+  // clamping). A frame drawn in several batches keeps a float target in raw linear light
+  // between them and encodes it once at the end, so that the picture does not depend on
+  // the batching. (Colour is loaded only by a frame's first batch, whole_tile, when the
+  // target still holds its encoding.)
+  bool float_encoded_store = true;
   // False for the later batches of a frame: colour is neither loaded nor stored except
   // for the pixels the batch's triangles win (there is no blending: every other pixel
   // keeps the colour it has).

@@ -162,6 +162,25 @@ const ByteToFloat& byte_to_float() {
   return table;
 }
 
+// Where a target format keeps a pixel: bpp bytes, channel k of an 8-bit format in byte
+// order[k] (order[3] < 0: no alpha).
+struct PixelLayout {
+  int bpp;
+  int order[4];
+};
+
+PixelLayout layout_of(TargetFormat f) {
+  switch (f) {
+    case TargetFormat::kRgba8: return {4, {0, 1, 2, 3}};
+    case TargetFormat::kBgra8: return {4, {2, 1, 0, 3}};
+    case TargetFormat::kArgb8: return {4, {1, 2, 3, 0}};
+    case TargetFormat::kRgb8: return {3, {0, 1, 2, -1}};
+    case TargetFormat::kBgr8: return {3, {2, 1, 0, -1}};
+    case TargetFormat::kRgba32f: break;
+  }
+  return {16, {0, 1, 2, 3}};
+}
+
 // Row y of the tile from an 8-bit target: channel k of pixel x is byte
 // in[bpp * x + order[k]] (order[3] < 0: alpha 1), colour channels through `dec`,
 // alpha through `alpha`.
@@ -187,16 +206,9 @@ void load_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts
   const int lx0 = std::clamp(cx0 - x0, 0, w), lx1 = std::clamp(cx1 - x0, lx0, w);
   const ByteToFloat& table = byte_to_float();
   const float* dec = t.gamma == Gamma::kSrgb ? table.srgb : table.linear;
-  int bpp = 4;
-  int order[4] = {0, 1, 2, 3};
-  switch (t.format) {
-    case TargetFormat::kRgba8: break;
-    case TargetFormat::kBgra8: order[0] = 2, order[2] = 0; break;
-    case TargetFormat::kArgb8: order[0] = 1, order[1] = 2, order[2] = 3, order[3] = 0; break;
-    case TargetFormat::kRgb8: bpp = 3, order[3] = -1; break;
-    case TargetFormat::kBgr8: bpp = 3, order[0] = 2, order[2] = 0, order[3] = -1; break;
-    case TargetFormat::kRgba32f: bpp = 16; break;
-  }
+  const PixelLayout layout = layout_of(t.format);
+  const int bpp = layout.bpp;
+  const int(&order)[4] = layout.order;
   const float clear[4] = {job.clear_color_value.x, job.clear_color_value.y, job.clear_color_value.z,
                           job.clear_color_value.w};
   for (int y = 0; y < h; ++y) {
@@ -219,7 +231,7 @@ void load_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts
       const std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
       if (t.format == TargetFormat::kRgba32f) {
         std::memcpy(c, row + 16 * x0, 16 * static_cast<std::size_t>(w));
-        if (t.gamma == Gamma::kSrgb && job.float_encoded_load)
+        if (t.gamma == Gamma::kSrgb)
           for (int x = 0; x < w; ++x)
             for (int k = 0; k < 3; ++k) c[x][k] = srgb_decode(c[x][k]);
       } else {
@@ -257,36 +269,20 @@ void load_depth(const TileJob& job, int x0, int y0, int w, int h, TileScratch& t
 void store_won_pixels(const TileJob& job, const float (*c)[4], const std::uint32_t* ids, int w,
                       std::uint8_t* row, int x0, bool raw) {
   const ColorTarget& t = job.target;
+  const PixelLayout layout = layout_of(t.format);
   for (int x = 0; x < w; ++x) {
     if (ids[x] == kNoTriangle) continue;
     float v[4] = {c[x][0], c[x][1], c[x][2], c[x][3]};
     if (t.gamma == Gamma::kSrgb && !raw)
       for (int k = 0; k < 3; ++k) v[k] = srgb_encode(v[k]);
-    const int px = x0 + x;
-    switch (t.format) {
-      case TargetFormat::kRgba8:
-        for (int k = 0; k < 4; ++k) row[4 * px + k] = unorm8(v[k]);
-        break;
-      case TargetFormat::kBgra8:
-        row[4 * px] = unorm8(v[2]), row[4 * px + 1] = unorm8(v[1]);
-        row[4 * px + 2] = unorm8(v[0]), row[4 * px + 3] = unorm8(v[3]);
-        break;
-      case TargetFormat::kArgb8:
-        row[4 * px] = unorm8(v[3]), row[4 * px + 1] = unorm8(v[0]);
-        row[4 * px + 2] = unorm8(v[1]), row[4 * px + 3] = unorm8(v[2]);
-        break;
-      case TargetFormat::kRgb8:
-        for (int k = 0; k < 3; ++k) row[3 * px + k] = unorm8(v[k]);
-        break;
-      case TargetFormat::kBgr8:
-        row[3 * px] = unorm8(v[2]), row[3 * px + 1] = unorm8(v[1]), row[3 * px + 2] = unorm8(v[0]);
-        break;
-      case TargetFormat::kRgba32f: {
-        float* p = reinterpret_cast<float*>(row) + 4 * px;
-        for (int k = 0; k < 4; ++k) p[k] = t.clamp && !raw ? clamp01(v[k]) : v[k];
-        break;
-      }
+    std::uint8_t* p = row + layout.bpp * (x0 + x);
+    if (t.format == TargetFormat::kRgba32f) {
+      float* f = reinterpret_cast<float*>(p);
+      for (int k = 0; k < 4; ++k) f[k] = t.clamp && !raw ? clamp01(v[k]) : v[k];
+      continue;
     }
+    for (int k = 0; k < 4; ++k)
+      if (layout.order[k] >= 0) p[layout.order[k]] = unorm8(v[k]);
   }
 }
 
