@@ -20,17 +20,10 @@ endif()
 find_package(Threads REQUIRED)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
+# Scene files and glTF (io), --vary (tools) and tests: one version for all.
+find_package(nlohmann_json 3.11 REQUIRED)
 
-add_library(softlight STATIC)
-add_library(softlight::softlight ALIAS softlight)
-target_include_directories(softlight
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(softlight PUBLIC Threads::Threads PRIVATE PNG::PNG JPEG::JPEG)
-# The renderer's floating-point code never reads errno from math functions nor enables
-# floating-point traps; saying so lets loops with sqrt, division and selects vectorize.
-target_compile_options(softlight PRIVATE -fno-math-errno -fno-trapping-math)
-
+include(cmake/layers.cmake)
 include(cmake/isa.cmake)
 add_subdirectory(src)
 add_subdirectory(tools)
@@ -109,6 +102,3 @@ if(softlight_instrument_compile)
     endif()
   endforeach()
 endif()
-
-# The memory check render() makes before allocating (src/core/memory.hpp).
-target_sources(softlight PRIVATE src/core/memory.cpp)

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "scenes.hpp"
-#include "softlight/demo.hpp"
+#include "tools/demo.hpp"
 #include "softlight/scene.hpp"
 
 namespace {

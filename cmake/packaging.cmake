@@ -97,8 +97,8 @@ option(SOFTLIGHT_OSMESA_SONAME
   "Also build the GL library as libOSMesa.so.8 (in <build>/osmesa) for OSMesa binaries, PyOpenGL"
   ON)
 set(SOFTLIGHT_OSMESA_DIR ${PROJECT_BINARY_DIR}/osmesa)
-if(SOFTLIGHT_OSMESA_SONAME AND TARGET softlight_gl_objects)
-  add_library(softlight_osmesa SHARED $<TARGET_OBJECTS:softlight_gl_objects>)
+if(SOFTLIGHT_OSMESA_SONAME AND TARGET softlight_layer_gl)
+  add_library(softlight_osmesa SHARED $<TARGET_OBJECTS:softlight_layer_gl>)
   set_target_properties(softlight_osmesa PROPERTIES
     OUTPUT_NAME OSMesa
     VERSION 8.0.0

@@ -8,7 +8,7 @@
 #include "shaders/toon.hpp"
 #include "softlight/png.hpp"
 #include "softlight/scene.hpp"
-#include "softlight/sheet.hpp"
+#include "tools/sheet.hpp"
 
 int main(int argc, char** argv) {
   using namespace softlight;

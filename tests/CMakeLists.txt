@@ -5,7 +5,7 @@ include(GoogleTest)
 # test by test and labelled (unit, golden, gl, mesa, fuzz).
 function(softlight_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE softlight::softlight GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE softlight::softlight softlight_tools GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     SOFTLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -21,6 +21,8 @@ add_subdirectory(scene)
 add_subdirectory(io)
 add_subdirectory(golden)
 add_subdirectory(cli)
+add_subdirectory(tools)
+add_subdirectory(architecture)
 # The GL front end's tests: conformance, and the comparison with Mesa (which needs
 # libosmesa6-dev). On by default; CI runs them.
 option(SOFTLIGHT_GL_TESTS "Build the GL conformance and Mesa comparison tests" ON)

@@ -16,15 +16,15 @@
 #include <sstream>
 #include <thread>
 
-#include "softlight/demo.hpp"
+#include "tools/demo.hpp"
 #include "softlight/error.hpp"
 #include "softlight/mesh_io.hpp"
-#include "softlight/model_view.hpp"
+#include "tools/model_scene.hpp"
 #include "softlight/png.hpp"
 #include "softlight/scene.hpp"
 #include "softlight/scene_file.hpp"
-#include "softlight/scene_vary.hpp"
-#include "softlight/sheet.hpp"
+#include "tools/scene_vary.hpp"
+#include "tools/sheet.hpp"
 
 namespace {
 
@@ -346,7 +346,7 @@ std::string where(const std::string& input) { return (input.empty() ? std::strin
 
 int main(int argc, char** argv) {
   CLI::App app{"softlight: renders scenes and meshes with the Phong lighting model, on the CPU"};
-  app.set_version_flag("--version", "softlight 0.1.0");
+  app.set_version_flag("--version", "softlight " SOFTLIGHT_VERSION);
   app.require_subcommand(1);
   app.footer(
       "Exit status: 0 success, 1 bad input or failed render (lint: or warnings), 2 bad usage.\n"

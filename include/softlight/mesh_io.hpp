@@ -8,7 +8,7 @@
 #include "softlight/material.hpp"
 #include "softlight/mesh.hpp"
 #include "softlight/scene.hpp"
-#include "softlight/texture.hpp"
+#include "softlight/texture_file.hpp"
 
 namespace softlight {
 

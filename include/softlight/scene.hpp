@@ -1,4 +1,5 @@
-// A scene built in code, and render(): the C++ API's entry point.
+// A scene built in code: camera, lights, ambient light and objects. render.hpp (included
+// here) renders it.
 #pragma once
 
 #include <memory>
@@ -79,9 +80,5 @@ struct Scene {
 // its samples and global illumination's virtual point lights (every pixel loops over
 // all of them). More is a LimitError.
 constexpr std::size_t kMaxRenderLights = 65536;
-
-// Renders the scene to a new image of options.width x options.height in options.format.
-// Throws InputError for an invalid scene and LimitError for sizes beyond the limits.
-Image render(const Scene& scene, const RenderOptions& options);
 
 }  // namespace softlight

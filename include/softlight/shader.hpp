@@ -14,7 +14,7 @@
 
 #include "softlight/material.hpp"
 #include "softlight/math.hpp"
-#include "softlight/render.hpp"
+#include "softlight/shading.hpp"
 
 namespace softlight {
 

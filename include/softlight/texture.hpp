@@ -16,14 +16,11 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <map>
-#include <memory>
-#include <string>
-#include <utility>
 #include <vector>
 
 #include "softlight/image.hpp"
 #include "softlight/math.hpp"
+#include "softlight/sampler.hpp"
 
 namespace softlight {
 
@@ -35,16 +32,6 @@ constexpr int kMaxTextureSide = 8192;
 // Such a texture holds 256 MiB of float texels in level 0 and about 341 MiB with its
 // mip chain; the limit keeps one hostile or careless file from exhausting memory.
 constexpr std::size_t kMaxTextureTexels = std::size_t{1} << 24;
-// Largest 8-bit RGBA image a decoder may produce (width * height * 4 bytes), checked
-// against the file's header before decoding.
-constexpr std::size_t kMaxTextureDecodeBytes = kMaxTextureTexels * 4;
-// Largest texture file load_texture reads: 256 MiB.
-constexpr std::size_t kMaxTextureFileBytes = std::size_t{256} << 20;
-// Most scans (SOS segments) a JPEG texture may have. Decoding passes over every block
-// of a scan's components once per scan, so a small progressive file with thousands of
-// nearly empty scans would keep the decoder busy for a long time; encoders write about
-// 10 (libjpeg's progressive script for a colour image has 10).
-constexpr int kMaxJpegScans = 256;
 // Levels in the longest possible chain: 8192, 4096, ..., 1.
 constexpr int kMaxTextureLevels = 14;
 
@@ -54,13 +41,6 @@ enum class ColorSpace {
             // sRGB curve (IEC 61966-2-1); alpha stays linear
   kLinear,  // data maps (normal, bump/height, specular exponent, alpha masks): value / 255
 };
-
-// GL's base internal formats (GL 2.1 table 3.15), as far as the texture environment
-// needs them. Texels are always stored as RGBA, expanded the way GL expands them:
-// alpha A -> (0, 0, 0, A), luminance L -> (L, L, L, 1), luminance-alpha -> (L, L, L, A),
-// intensity I -> (I, I, I, I), RGB -> (R, G, B, 1). tex_env reads L and I from the red
-// channel and A from alpha.
-enum class TextureBaseFormat { kAlpha, kLuminance, kLuminanceAlpha, kIntensity, kRgb, kRgba };
 
 // One image of texels: the input from which a Texture is built.
 struct TextureImage {
@@ -132,85 +112,6 @@ class Texture {
 // floor(log2(max(width, height))) + 1.
 int texture_level_count(int width, int height);
 
-// Reads a texture file: PNG (through decode_png), JPEG (baseline and progressive,
-// through libjpeg-turbo) and BMP (uncompressed, through stb_image). The format is found
-// from the file's first bytes, not its name. Refused with an InputError whose file() is
-// `path`: a missing file, a directory or other non-regular file, a file over
-// kMaxTextureFileBytes, an unknown format (TGA, GIF, ... are not read), a header
-// claiming more than kMaxTextureSide per side or kMaxTextureTexels (before any pixel
-// memory is allocated), a JPEG with more than kMaxJpegScans scans, and corrupt or
-// truncated data. Grey files load as (L, L, L, 1); files without alpha get alpha 1.
-// The result's base format is kRgba.
-Texture load_texture(const std::string& path, ColorSpace color_space);
-
-// The same from bytes in memory; `name` is the file named in errors.
-Texture decode_texture(const std::uint8_t* data, std::size_t size, const std::string& name,
-                       ColorSpace color_space);
-
-// The textures of one scene or model, shared by every material and map that names the
-// same file, within a running memory budget.
-//
-// A file is loaded once per colour space: the key is std::filesystem::weakly_canonical
-// of the path (so "a.png", "./a.png" and "maps/../a.png" are one texture) and the colour
-// space. Before a newly loaded texture is kept, the memory_bytes() of all the distinct
-// textures this cache holds plus the new one is checked with check_memory_available
-// (the smallest of free memory, the address-space limit and SOFTLIGHT_MEMORY_LIMIT, see
-// src/core/memory.hpp); over budget, load() throws InputError naming the file and keeps
-// nothing. As textures already loaded are no longer free, under a free-memory bound the
-// textures of one scene get at most about half of what was free, leaving the rest to
-// the render. Not thread-safe: one cache per reader.
-class TextureCache {
- public:
-  // The texture in `path` as load_texture(path, color_space) gives it, loaded the first
-  // time it is asked for. Throws load_texture's InputError, or InputError over budget.
-  std::shared_ptr<const Texture> load(const std::string& path, ColorSpace color_space);
-  // Distinct textures loaded, and the sum of their memory_bytes().
-  std::size_t size() const { return textures_.size(); }
-  std::uint64_t memory_bytes() const { return bytes_; }
-
- private:
-  std::map<std::pair<std::string, ColorSpace>, std::shared_ptr<const Texture>> textures_;
-  std::uint64_t bytes_ = 0;
-};
-
-// Wrap modes (GL_TEXTURE_WRAP_S / _T), applied to texel indices as GL 4.6 section
-// 8.14.2 states them (the same results as GL 2.1 away from exact texel edges):
-enum class TextureWrap {
-  kRepeat,          // the image tiles the plane: index mod size
-  kClampToEdge,     // indices clamped to [0, size - 1]: the edge texels stretch outwards
-  kMirroredRepeat,  // tiles alternately mirrored: u = -0.25 reads what u = 0.25 reads
-};
-
-// Filters (GL_TEXTURE_MIN_FILTER / _MAG_FILTER), GL's names. *_MIPMAP_NEAREST uses the
-// one level nearest to lambda; *_MIPMAP_LINEAR blends the two levels around it
-// (trilinear for kLinearMipmapLinear). The first word is the filter within a level.
-enum class TextureFilter {
-  kNearest,
-  kLinear,
-  kNearestMipmapNearest,
-  kLinearMipmapNearest,
-  kNearestMipmapLinear,
-  kLinearMipmapLinear,
-};
-
-// How a texture is sampled. The defaults are GL's (GL 2.1 table 6.20).
-struct SamplerState {
-  TextureWrap wrap_s = TextureWrap::kRepeat;  // along u
-  TextureWrap wrap_t = TextureWrap::kRepeat;  // along v
-  // Used when lambda > c (minification); c = 0.5 when mag_filter is kLinear and
-  // min_filter is kNearestMipmapNearest or kNearestMipmapLinear, else 0 (GL 2.1
-  // section 3.8.9), so the switch between the two filters is continuous.
-  TextureFilter min_filter = TextureFilter::kNearestMipmapLinear;
-  // Used when lambda <= c (magnification), always on level 0. Only kNearest and
-  // kLinear are meaningful; a mipmap value acts as its within-level filter.
-  TextureFilter mag_filter = TextureFilter::kLinear;
-};
-
-// True for the four *_MIPMAP_* filters.
-constexpr bool filter_uses_mipmaps(TextureFilter filter) {
-  return filter != TextureFilter::kNearest && filter != TextureFilter::kLinear;
-}
-
 // Level of detail lambda from screen-space derivatives of the normalized texture
 // coordinates (per pixel: du/dx is the change of u from one pixel to the next along x).
 // rho = max(|du/dx| w, |dv/dx| h, |du/dy| w, |dv/dy| h) with w x h the size of level 0
@@ -229,83 +130,11 @@ void texture_lod_batch(const Texture& texture, int count, const float* dudx, con
 // filtered linear RGBA texel.
 Vec4 sample(const Texture& texture, Vec2 uv, const SamplerState& sampler, float lod = 0.0f);
 
-// Output of sample_batch: four arrays of at least `count` floats.
-struct TexelBatch {
-  float* r = nullptr;
-  float* g = nullptr;
-  float* b = nullptr;
-  float* a = nullptr;
-};
-
 // Samples `count` pixels from structure-of-arrays inputs: u[i], v[i] and lod[i]
 // (lod may be null: all 0). Result i equals sample(texture, {u[i], v[i]}, sampler,
 // lod[i]) bit for bit. Allocates nothing; the sampler state is read once per call, so
 // call it per draw and tile, not per pixel.
 void sample_batch(const Texture& texture, const SamplerState& sampler, int count, const float* u,
                   const float* v, const float* lod, const TexelBatch& out);
-
-// Texture environment modes (glTexEnv GL_TEXTURE_ENV_MODE).
-enum class TexEnvMode { kModulate, kReplace, kDecal };
-
-// GL 2.1 table 3.22: combines the fragment's colour (Cf, Af; the lit or vertex colour)
-// with a sampled texel of a texture of base format `format`. C = RGB, A = alpha;
-// Lt and It are read from texel.x, At from texel.w.
-//   format          | kReplace          | kModulate               | kDecal
-//   kAlpha          | Cf,  At           | Cf,      Af At          | (undefined)
-//   kLuminance      | Lt,  Af           | Cf Lt,   Af             | (undefined)
-//   kLuminanceAlpha | Lt,  At           | Cf Lt,   Af At          | (undefined)
-//   kIntensity      | It,  It           | Cf It,   Af It          | (undefined)
-//   kRgb            | Ct,  Af           | Cf Ct,   Af             | Ct, Af
-//   kRgba           | Ct,  At           | Cf Ct,   Af At          | Cf (1 - At) + Ct At, Af
-// Where GL leaves DECAL undefined, the fragment passes unchanged.
-constexpr Vec4 tex_env(TexEnvMode mode, Vec4 fragment, Vec4 texel, TextureBaseFormat format) {
-  const Vec4 f = fragment;
-  const Vec4 t = texel;
-  switch (mode) {
-    case TexEnvMode::kReplace:
-      switch (format) {
-        case TextureBaseFormat::kAlpha:
-          return {f.x, f.y, f.z, t.w};
-        case TextureBaseFormat::kLuminance:
-          return {t.x, t.x, t.x, f.w};
-        case TextureBaseFormat::kLuminanceAlpha:
-          return {t.x, t.x, t.x, t.w};
-        case TextureBaseFormat::kIntensity:
-          return {t.x, t.x, t.x, t.x};
-        case TextureBaseFormat::kRgb:
-          return {t.x, t.y, t.z, f.w};
-        case TextureBaseFormat::kRgba:
-          return t;
-      }
-      break;
-    case TexEnvMode::kModulate:
-      switch (format) {
-        case TextureBaseFormat::kAlpha:
-          return {f.x, f.y, f.z, f.w * t.w};
-        case TextureBaseFormat::kLuminance:
-          return {f.x * t.x, f.y * t.x, f.z * t.x, f.w};
-        case TextureBaseFormat::kLuminanceAlpha:
-          return {f.x * t.x, f.y * t.x, f.z * t.x, f.w * t.w};
-        case TextureBaseFormat::kIntensity:
-          return {f.x * t.x, f.y * t.x, f.z * t.x, f.w * t.x};
-        case TextureBaseFormat::kRgb:
-          return {f.x * t.x, f.y * t.y, f.z * t.z, f.w};
-        case TextureBaseFormat::kRgba:
-          return {f.x * t.x, f.y * t.y, f.z * t.z, f.w * t.w};
-      }
-      break;
-    case TexEnvMode::kDecal:
-      switch (format) {
-        case TextureBaseFormat::kRgb:
-          return {t.x, t.y, t.z, f.w};
-        case TextureBaseFormat::kRgba:
-          return {f.x * (1.0f - t.w) + t.x * t.w, f.y * (1.0f - t.w) + t.y * t.w,
-                  f.z * (1.0f - t.w) + t.z * t.w, f.w};
-        default:
-          return f;
-      }
-  }
-  return f;
-}
 
 }  // namespace softlight

@@ -1,2 +1,3 @@
-target_sources(softlight PRIVATE error.cpp image.cpp math.cpp thread_pool.cpp)
-target_sources(softlight PRIVATE text.cpp sheet.cpp)
+# Vectors, matrices, colour, images, the thread pool, errors, the memory check.
+softlight_layer(core error.cpp image.cpp math.cpp memory.cpp thread_pool.cpp)
+target_link_libraries(softlight_layer_core PUBLIC Threads::Threads)

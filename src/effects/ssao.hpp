@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "softlight/math.hpp"
-#include "softlight/render.hpp"
+#include "softlight/ssao.hpp"
 
 namespace softlight {
 

@@ -8,7 +8,7 @@
 
 #include "softlight/image.hpp"
 #include "softlight/math.hpp"
-#include "softlight/render.hpp"
+#include "softlight/antialiasing.hpp"
 
 namespace softlight {
 

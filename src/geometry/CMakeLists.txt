@@ -1,1 +1,2 @@
-target_sources(softlight PRIVATE mesh.cpp normals.cpp shapes.cpp)
+# Meshes, normal generation, procedural shapes.
+softlight_layer(geometry mesh.cpp normals.cpp shapes.cpp)

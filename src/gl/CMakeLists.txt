@@ -1,7 +1,7 @@
 # The OpenGL 1.x / GLU / OSMesa front end (libsoftlight-gl). The objects are built once
 # and linked into libsoftlight-gl here and, by the packaging, into a library with
 # Mesa's soname libOSMesa.so.8; both export only gl*, glu* and OSMesa* symbols.
-add_library(softlight_gl_objects OBJECT
+softlight_layer(gl
   dispatch.cpp
   flush.cpp
   get.cpp
@@ -13,17 +13,11 @@ add_library(softlight_gl_objects OBJECT
   state.cpp
   texture.cpp
   vertex.cpp)
-target_include_directories(softlight_gl_objects
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # Internals are hidden; the GLAPI declarations of <GL/*.h> give the entry points
 # default visibility.
-set_target_properties(softlight_gl_objects PROPERTIES
+set_target_properties(softlight_layer_gl PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
-target_compile_options(softlight_gl_objects PRIVATE -fno-math-errno)
-# The objects use the engine's headers and types.
-target_link_libraries(softlight_gl_objects PRIVATE softlight::softlight)
 
 # Linker flags for a shared library made of these objects: nothing of the static
 # engine or of the C++ runtime is exported, only what exports.map names.
@@ -34,7 +28,7 @@ set(SOFTLIGHT_GL_LINK_OPTIONS
   "LINKER:--no-undefined"
   CACHE INTERNAL "")
 
-add_library(softlight_gl SHARED $<TARGET_OBJECTS:softlight_gl_objects>)
+add_library(softlight_gl SHARED $<TARGET_OBJECTS:softlight_layer_gl>)
 add_library(softlight::gl ALIAS softlight_gl)
 set_target_properties(softlight_gl PROPERTIES
   OUTPUT_NAME softlight-gl

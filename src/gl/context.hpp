@@ -20,6 +20,7 @@
 
 #include "raster/frame.hpp"
 #include "raster/pipeline.hpp"
+#include "softlight/texture.hpp"
 
 namespace softlight::gl {
 
@@ -161,7 +162,7 @@ struct TextureObject {
   float priority = 1.0f;
   // The engine texture of the images, for a mipmapped (all levels) or a level-0-only
   // minification filter; reset by every image change.
-  std::shared_ptr<const Texture> built;
+  std::shared_ptr<const TextureSource> built;
   bool built_mipmapped = false;
   bool built_valid = false;  // `built` is current (null: incomplete)
 };
@@ -323,8 +324,6 @@ struct Context {
   TextureObject& texture_2d_object() { return bound_texture ? *bound_texture : default_texture; }
   GLenum tex_env_mode = GL_MODULATE;
   Vec4 tex_env_color{0, 0, 0, 0};
-  // Engine textures the pending draws sample, kept alive until they are rendered.
-  std::vector<std::shared_ptr<const Texture>> frame_textures;
   // True when draws issued now are textured (GL_TEXTURE_2D on, bound texture complete).
   bool texturing();
   // Fills s.textures from the texturing state (state.cpp); locks the texture store.

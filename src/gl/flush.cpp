@@ -52,7 +52,6 @@ void Context::flush() {
     draws.clear();
     retained_vertices = 0;
     frame_states.clear();
-    frame_textures.clear();
     snapshot_serial = 0;
     pending_clear_color = pending_clear_depth = false;
     return;
@@ -121,9 +120,6 @@ void Context::flush() {
   draws.clear();
   retained_vertices = 0;
   frame_states.clear();
-  // The engine textures the frame sampled may go now (their objects may be deleted
-  // or respecified already).
-  frame_textures.clear();
   snapshot_serial = 0;
   pending_clear_color = pending_clear_depth = false;
   pending_clear_rect = {};

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 
+#include "effects/sampled_texture.hpp"
 #include "gl/api.hpp"
 #include "gl/commands.hpp"
 
@@ -286,7 +287,7 @@ void texture_changed(Context& c, TextureObject& t, bool images) {
 // null when `t` is not complete (GL 2.1 section 3.8.10: level 0 present and, for a
 // mipmap filter, every level down to 1x1 with sizes halving and one base format).
 // The caller holds the texture store's mutex.
-std::shared_ptr<const Texture> complete_texture(TextureObject& t) {
+std::shared_ptr<const TextureSource> complete_texture(TextureObject& t) {
   const bool mipmapped = t.min_filter != GL_NEAREST && t.min_filter != GL_LINEAR;
   if (t.built_valid && t.built_mipmapped == mipmapped) return t.built;
   t.built.reset();
@@ -311,7 +312,7 @@ std::shared_ptr<const Texture> complete_texture(TextureObject& t) {
     for (int i = 0; i < count; ++i) t.levels[std::size_t(i)].image = std::move(images[std::size_t(i)]);
   };
   try {
-    t.built = std::make_shared<const Texture>(Texture::from_levels(images, level0.base));
+    t.built = texture_source(std::make_shared<const Texture>(Texture::from_levels(images, level0.base)));
   } catch (...) {
     restore();
     t.built_valid = false;
@@ -377,9 +378,11 @@ void Context::attach_textures(DrawState& s) {
   if (!texture_2d) return;
   std::lock_guard<std::mutex> lock(list_store->mutex);
   TextureObject& t = texture_2d_object();
-  std::shared_ptr<const Texture> built = complete_texture(t);
+  std::shared_ptr<const TextureSource> built = complete_texture(t);
   if (!built) return;  // an incomplete texture turns texturing off (section 3.8.10)
-  s.textures.color.texture = built.get();
+  // The draw shares the texture, so deleting or respecifying the object before the
+  // frame is rendered leaves what it samples alone.
+  s.textures.color.texture = std::move(built);
   s.textures.color.sampler.wrap_s = to_wrap(t.wrap_s);
   s.textures.color.sampler.wrap_t = to_wrap(t.wrap_t);
   s.textures.color.sampler.min_filter = to_filter(t.min_filter);
@@ -388,7 +391,6 @@ void Context::attach_textures(DrawState& s) {
   s.textures.color_env = tex_env_mode == GL_REPLACE ? TexEnvMode::kReplace
                          : tex_env_mode == GL_DECAL ? TexEnvMode::kDecal
                                                     : TexEnvMode::kModulate;
-  if (frame_textures.empty() || frame_textures.back() != built) frame_textures.push_back(std::move(built));
 }
 
 void bind_texture(Context& c, GLenum target, GLuint name) {

@@ -1,17 +1,15 @@
-target_sources(softlight PRIVATE png.cpp)
-# mesh import (mesh_import.cpp and friends) and the scene file parser (scene_file.cpp)
-# add their sources below.
-find_package(nlohmann_json 3 REQUIRED)
-target_sources(softlight PRIVATE scene_vary.cpp)
-target_link_libraries(softlight PRIVATE nlohmann_json::nlohmann_json)
-# The scene file reader; nlohmann_json parses (its SAX interface lets io/scene_json
-# record the line and column of every value).
-find_package(nlohmann_json 3.11 REQUIRED)
-target_sources(softlight PRIVATE scene_file.cpp scene_json.cpp)
-target_link_libraries(softlight PRIVATE nlohmann_json::nlohmann_json)
-# Mesh import: OBJ/MTL, PLY, STL and OFF readers of our own, and a glTF reader over
-# nlohmann_json (docs/mesh-formats.md says why neither Assimp nor tinyobjloader).
-find_package(nlohmann_json 3 REQUIRED)
-target_sources(softlight PRIVATE mesh_import.cpp mesh_common.cpp obj_reader.cpp ply_reader.cpp
-  stl_reader.cpp off_reader.cpp gltf_reader.cpp)
-target_link_libraries(softlight PRIVATE nlohmann_json::nlohmann_json)
+# Files: PNG (libpng), the scene file (nlohmann_json, whose SAX interface lets
+# scene_json record the line and column of every value), mesh files (OBJ/MTL, PLY, STL
+# and OFF readers of our own and a glTF reader over nlohmann_json; docs/mesh-formats.md
+# says why neither Assimp nor tinyobjloader), and texture files: texture_file.cpp
+# (format checks, the cache), jpeg_decode.cpp (JPEG through Debian's libjpeg-turbo) and
+# stb_image_decode.cpp (BMP through the stb_image header of Debian's libstb-dev,
+# compiled here with our limits; docs/textures.md says why it is not linked from
+# libstb.so and why it no longer reads JPEG).
+find_path(SOFTLIGHT_STB_INCLUDE_DIR NAMES stb/stb_image.h
+  DOC "folder holding stb/stb_image.h (Debian: libstb-dev)" REQUIRED)
+softlight_layer(io png.cpp scene_file.cpp scene_json.cpp
+  mesh_import.cpp mesh_common.cpp obj_reader.cpp ply_reader.cpp stl_reader.cpp off_reader.cpp gltf_reader.cpp
+  texture_file.cpp jpeg_decode.cpp stb_image_decode.cpp)
+target_link_libraries(softlight_layer_io PRIVATE nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG)
+target_include_directories(softlight_layer_io PRIVATE ${SOFTLIGHT_STB_INCLUDE_DIR})

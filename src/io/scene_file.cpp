@@ -25,7 +25,7 @@
 #include "io/scene_json.hpp"
 #include "softlight/error.hpp"
 #include "softlight/mesh_io.hpp"
-#include "scene/shadows.hpp"
+#include "scene/shadow_maps.hpp"
 
 namespace softlight {
 

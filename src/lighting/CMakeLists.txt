@@ -1,2 +1,3 @@
-target_sources(softlight PRIVATE lighting.cpp area_light.cpp energy.cpp)
-softlight_isa_variants(softlight_shade shade_isa.cpp)
+# Lights, materials, the lighting equation (shade_kernel.inl, once per instruction set).
+softlight_layer(lighting lighting.cpp area_light.cpp energy.cpp)
+softlight_isa_variants(lighting softlight_shade shade_isa.cpp)

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "softlight/material.hpp"
-#include "softlight/render.hpp"
+#include "softlight/shading.hpp"
 
 namespace softlight {
 

@@ -8,7 +8,7 @@
 
 #include "softlight/light.hpp"
 #include "softlight/material.hpp"
-#include "softlight/render.hpp"
+#include "softlight/shading.hpp"
 #include "softlight/shader.hpp"
 
 namespace softlight {

@@ -1,2 +1,4 @@
-target_sources(softlight PRIVATE pipeline.cpp shadow.cpp)
-softlight_isa_variants(softlight_tile tile_isa.cpp)
+# The pipeline: vertices, clipping, setup, binning (pipeline.cpp) and the tile stage
+# (tile_kernel.inl, once per instruction set); shadow-map lookups.
+softlight_layer(raster pipeline.cpp shadow_lookup.cpp)
+softlight_isa_variants(raster softlight_tile tile_isa.cpp)

@@ -13,11 +13,13 @@
 #include <vector>
 
 #include "lighting/lighting.hpp"
+#include "raster/texture_source.hpp"
 #include "softlight/image.hpp"
 #include "softlight/material.hpp"
 #include "softlight/math.hpp"
-#include "softlight/render.hpp"
-#include "softlight/texture.hpp"
+#include "softlight/raster.hpp"
+#include "softlight/sampler.hpp"
+#include "softlight/shading.hpp"
 
 namespace softlight {
 
@@ -27,12 +29,12 @@ struct WindowRect {
   int width = 0, height = 0;
 };
 
-// One texture as a draw samples it. The texture must outlive the render.
+// One texture as a draw samples it; the draw shares the texture's ownership.
 struct TextureBinding {
-  const Texture* texture = nullptr;  // null or empty: this map is off
+  std::shared_ptr<const TextureSource> texture;  // null: this map is off
   SamplerState sampler;
   float lod_bias = 0.0f;  // added to the level of detail (GL_TEXTURE_LOD_BIAS)
-  bool on() const { return texture != nullptr && !texture->empty(); }
+  bool on() const { return texture != nullptr; }
 };
 
 // The textures of a draw, applied per pixel in every shading mode (texture
@@ -84,7 +86,12 @@ struct LightShadow {
   int pcf = 3;                 // percentage-closer filter: pcf x pcf bilinear taps
 };
 
-// Everything about how a draw is lit and tested that is fixed for the whole draw.
+// The shadows of a frame's lights, one entry per light (null: the light casts none).
+using LightShadows = std::vector<std::shared_ptr<const LightShadow>>;
+
+// Everything about how a draw is lit and tested that is fixed for the whole draw. A
+// state owns or shares what it refers to (lights, textures, shadows, shader), so a
+// frame holds everything its draws use until it is rendered.
 struct DrawState {
   // Lights already in eye space, shared by the draws that use them (null: no lights,
   // GL's default scene ambient). lighting_model() reads it.
@@ -122,11 +129,10 @@ struct DrawState {
   WindowRect scissor;
   DrawTextures textures;
   // Shadows: null, or one entry per light of `lighting` (null: the light casts none).
-  // The LightShadows must outlive the render.
-  std::shared_ptr<const std::vector<const LightShadow*>> shadows;
+  std::shared_ptr<const LightShadows> shadows;
   // Replaces the lighting equation for this draw (include/softlight/shader.hpp); null
-  // for the equation itself. Must outlive the render.
-  const SurfaceShader* shader = nullptr;
+  // for the equation itself.
+  std::shared_ptr<const SurfaceShader> shader;
   // glPolygonOffset: window depth += factor * max(|dz/dx|, |dz/dy|) + units * 2^-24 for
   // triangles (shadow maps use the factor as their slope-scaled bias).
   float polygon_offset_factor = 0.0f, polygon_offset_units = 0.0f;
@@ -184,6 +190,9 @@ struct Frame {
   Viewport viewport;
   std::vector<DrawState> states;
   std::vector<Draw> draws;
+  // What the draws' geometry views point into (meshes, generated normals and tangents),
+  // held by the frame until it is rendered, as a front end records it.
+  std::vector<std::shared_ptr<const void>> resources;
   bool clear_color = true;
   Vec4 clear_color_value{0, 0, 0, 1};
   bool clear_depth = true;

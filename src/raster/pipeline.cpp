@@ -10,7 +10,7 @@
 
 #include "core/thread_pool.hpp"
 #include "raster/pipeline_internal.hpp"
-#include "raster/shadow.hpp"
+#include "raster/shadow_lookup.hpp"
 #include "softlight/error.hpp"
 
 namespace softlight {
@@ -114,7 +114,7 @@ void light_vertices(const DrawState& s, RenderOutput output, VertexOut* out, int
       }
       ShadePoints points = points_of(k, n);
       if (s.shadows && !s.shader) points.visibility = shadow_factors(*s.shadows, k, n);
-      shade_or_hook(s.shader, s.lighting_model(), material, side == 0 ? s.color_material : s.back_color(), points,
+      shade_or_hook(s.shader.get(), s.lighting_model(), material, side == 0 ? s.color_material : s.back_color(), points,
                     terms_of(k));
       for (int i = 0; i < n; ++i) {
         VertexOut& v = out[base + i];
@@ -523,7 +523,7 @@ void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, cons
       }
       ShadePoints points = points_of(k, n);
       if (s.shadows && !s.shader) points.visibility = shadow_factors(*s.shadows, k, n);
-      shade_or_hook(s.shader, s.lighting_model(), material, side == 0 ? s.color_material : s.back_color(), points,
+      shade_or_hook(s.shader.get(), s.lighting_model(), material, side == 0 ? s.color_material : s.back_color(), points,
                     terms_of(k));
       for (int i = 0; i < n; ++i) {
         FlatColors& f = out[base + i];
@@ -685,7 +685,7 @@ TileState tile_state_of(const DrawState& s) {
   t.lighting = &s.lighting_model();
   t.textures = s.textures.any() ? &s.textures : nullptr;
   t.shadows = s.shadows.get();
-  t.shader = s.shader;
+  t.shader = s.shader.get();
   if (s.shader) t.textures = nullptr, t.shadows = nullptr;
   t.front = s.front;
   t.back = s.back;

@@ -84,7 +84,7 @@ struct Edges {
 struct TileState {
   const LightingModel* lighting;
   const DrawTextures* textures;  // null when the draw has no texture on
-  const std::vector<const LightShadow*>* shadows;  // null when no light casts shadows
+  const LightShadows* shadows;  // null when no light casts shadows
   const SurfaceShader* shader;                     // DrawState::shader
   Material front, back;
   Vec3 scene_ambient;  // a_scene

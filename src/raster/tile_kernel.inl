@@ -11,7 +11,7 @@
 #include <cstring>
 
 #include "raster/pipeline_internal.hpp"
-#include "raster/shadow.hpp"
+#include "raster/shadow_lookup.hpp"
 
 namespace softlight::raster::SOFTLIGHT_ISA {
 
@@ -465,8 +465,8 @@ void sample_map(const TextureBinding& b, int n, const float* u, const float* v, 
   // Lambda picks the level, and without mipmaps still decides between the
   // magnification and minification filters.
   float lod[kTexBatch];
-  texture_lod_batch(*b.texture, n, dudx, dvdx, dudy, dvdy, b.lod_bias, lod);
-  sample_batch(*b.texture, b.sampler, n, u, v, lod, TexelBatch{rgba[0], rgba[1], rgba[2], rgba[3]});
+  b.texture->lod(n, dudx, dvdx, dudy, dvdy, b.lod_bias, lod);
+  b.texture->sample(b.sampler, n, u, v, lod, TexelBatch{rgba[0], rgba[1], rgba[2], rgba[3]});
 }
 
 // The texture stage of DrawTextures for n fragments: prim (RGBA, the lit or vertex

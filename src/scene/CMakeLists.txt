@@ -1,3 +1,2 @@
-target_sources(softlight PRIVATE camera.cpp demo.cpp demo_textures.cpp demo_shadows.cpp demo_custom.cpp model_view.cpp render.cpp global_illumination.cpp shadows.cpp)
-# The custom-shading demo uses the example shaders of examples/shaders.
-target_include_directories(softlight PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+# Scene, Camera, the Renderer and render(); shadow maps and global illumination.
+softlight_layer(scene camera.cpp render.cpp global_illumination.cpp shadow_maps.cpp)

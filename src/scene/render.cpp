@@ -3,16 +3,18 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 
 #include "core/memory.hpp"
 #include "lighting/energy.hpp"
 #include "core/thread_pool.hpp"
+#include "effects/sampled_texture.hpp"
 #include "effects/ssao.hpp"
 #include "effects/supersample.hpp"
 #include "lighting/lighting.hpp"
 #include "raster/frame.hpp"
 #include "raster/pipeline.hpp"
-#include "scene/shadows.hpp"
+#include "scene/shadow_maps.hpp"
 #include "scene/global_illumination.hpp"
 #include "softlight/error.hpp"
 #include "softlight/scene.hpp"
@@ -44,47 +46,6 @@ void check_camera(const Camera& c) {
     throw InputError("orthographic camera height must be positive");
 }
 
-
-// Pipelines (with their worker threads and per-frame memory) and depth buffers are
-// kept between render() calls, so repeated renders neither start threads nor fault in
-// fresh memory. Concurrent calls each take their own.
-struct Renderer {
-  std::unique_ptr<Pipeline> pipeline;
-  std::vector<float> depth;
-  int threads = 0;
-  // For SSAO and supersampling: a pool for their per-row loops, a float RGBA image for
-  // the normal pass and the sample passes, and the SSAO inputs and factors.
-  std::unique_ptr<ThreadPool> pool;
-  std::vector<float> rgba;
-  SsaoBuffers ssao;
-  std::vector<float> ao, ao_scratch;
-  std::vector<double> resolve_sums;
-};
-
-std::mutex renderers_mutex;
-std::vector<Renderer> idle_renderers;
-constexpr std::size_t kMaxIdleRenderers = 4;
-
-Renderer take_renderer(int threads) {
-  {
-    std::lock_guard lock(renderers_mutex);
-    for (std::size_t i = 0; i < idle_renderers.size(); ++i)
-      if (idle_renderers[i].threads == threads) {
-        Renderer r = std::move(idle_renderers[i]);
-        idle_renderers.erase(idle_renderers.begin() + static_cast<std::ptrdiff_t>(i));
-        return r;
-      }
-  }
-  Renderer r;
-  r.pipeline = std::make_unique<Pipeline>(threads);
-  r.threads = threads;
-  return r;
-}
-
-void give_back(Renderer r) {
-  std::lock_guard lock(renderers_mutex);
-  if (idle_renderers.size() < kMaxIdleRenderers) idle_renderers.push_back(std::move(r));
-}
 
 // Replaces the image with linear eye-space depth as grey, normalized over the covered
 // pixels: black at the nearest surface, white at the farthest and for the background.
@@ -145,9 +106,18 @@ void scene_bounds(const Scene& scene, Vec3& centre, float& radius) {
   radius = length(hi - centre);
 }
 
-}  // namespace
+// What a render asks for beyond the colour pass, decided once from the options.
+struct Passes {
+  // SSAO changes only the ambient term; the ao output shows the factors themselves.
+  bool ambient_occlusion = false;
+  // Buffers (normal, depth, ao) are not averaged: they take one sample at the centre.
+  bool supersample = false;
+  int count = 1;  // renders in all: the normal pass for SSAO, then one per sample
+};
 
-Image render(const Scene& scene, const RenderOptions& options) {
+// Checks the options and the camera, and that the image and its buffers fit in memory;
+// returns the passes the options ask for.
+Passes plan_passes(const Scene& scene, const RenderOptions& options) {
   if (options.width < 1 || options.height < 1 || options.width > kMaxImageSide ||
       options.height > kMaxImageSide)
     throw LimitError("image size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
@@ -155,23 +125,73 @@ Image render(const Scene& scene, const RenderOptions& options) {
   check_camera(scene.camera);
   validate_samples(options.samples);
   const RenderOutput out = options.output;
-  // SSAO changes only the ambient term; the ao output shows the factors themselves.
-  const bool want_ao =
+  Passes p;
+  p.ambient_occlusion =
       out == RenderOutput::kAmbientOcclusion ||
       (options.ssao.enabled && (out == RenderOutput::kColor || out == RenderOutput::kAmbient));
-  if (want_ao) validate_ssao(options.ssao);
-  // Buffers (normal, depth, ao) are not averaged: they take one sample at the centre.
-  const bool supersample = options.samples > 1 && out != RenderOutput::kNormal &&
-                           out != RenderOutput::kDepth && out != RenderOutput::kAmbientOcclusion;
+  if (p.ambient_occlusion) validate_ssao(options.ssao);
+  p.supersample = options.samples > 1 && out != RenderOutput::kNormal && out != RenderOutput::kDepth &&
+                  out != RenderOutput::kAmbientOcclusion;
+  p.count = (p.ambient_occlusion ? 1 : 0) + (p.supersample ? options.samples : 1);
   // Extra bytes per pixel: the float image of the normal or sample passes (16), the SSAO
   // positions, normals, coverage, factors and blur input (33), the resolve sums.
-  const int extra =
-      (want_ao || supersample ? 16 : 0) + (want_ao ? 33 : 0) + (supersample ? Resolver::kBytesPerPixel : 0);
+  const int extra = (p.ambient_occlusion || p.supersample ? 16 : 0) + (p.ambient_occlusion ? 33 : 0) +
+                    (p.supersample ? Resolver::kBytesPerPixel : 0);
   check_render_memory(options.width, options.height, (options.format == PixelFormat::kRgba8 ? 4 : 16) + extra,
                       scene.objects);
-  Image image(options.width, options.height, options.format);
+  return p;
+}
 
-  const Mat4 eye_from_world = scene.camera.eye_from_world();
+// The draw state of one object: its materials and the options' shading, its textures
+// when it has maps and coordinates, its shader.
+DrawState state_of(const Object& o, const Mesh& mesh, bool bumps, const RenderOptions& options,
+                   const std::shared_ptr<const LightingModel>& lighting) {
+  DrawState s;
+  s.lighting = lighting;
+  s.front = o.material;
+  s.back = o.back_material.value_or(o.material);
+  if (options.energy_conserving) {
+    s.front = energy_conserving(s.front, options.reflection);
+    s.back = energy_conserving(s.back, options.reflection);
+  }
+  s.shading = options.shading;
+  s.flat_point = options.flat_point;
+  s.two_sided = options.two_sided;
+  s.separate_specular = options.separate_specular;
+  s.cull = options.cull;
+  s.normalize_normals = options.normalize_normals;
+  s.color_material = mesh.colors.empty() ? ColorMaterial::kNone : ColorMaterial::kAmbientAndDiffuse;
+  s.shader = o.shader;
+  // Maps need texture coordinates, and normal and bump maps tangents.
+  const bool maps = o.maps.any() && mesh.texcoords.size() == mesh.positions.size();
+  if (maps && !o.shader) {
+    auto bind = [](const TextureMap& m) {
+      TextureBinding b;
+      b.texture = texture_source(m.on() ? m.texture : nullptr);
+      b.sampler = m.sampler;
+      return b;
+    };
+    s.textures.color = bind(o.maps.diffuse);
+    s.textures.color_env = TexEnvMode::kModulate;
+    s.textures.specular = bind(o.maps.specular);
+    s.textures.emission = bind(o.maps.emission);
+    s.textures.alpha = bind(o.maps.alpha);
+    if (bumps) {
+      s.textures.normal = bind(o.maps.normal);
+      s.textures.bump = bind(o.maps.bump);
+      s.textures.bump_scale = o.maps.bump_scale;
+    }
+    s.separate_specular = true;
+  }
+  return s;
+}
+
+// The camera's frame of the scene: the lights in eye space (area lights as their
+// samples, global illumination's VPLs added; returned in world space in `lights`) and
+// one draw per object. Meshes without normals get smooth ones, made on a copy; the
+// frame holds every mesh and tangent array its draws point into.
+Frame build_frame(const Scene& scene, const RenderOptions& options, const Mat4& eye_from_world,
+                  std::vector<Light>& lights) {
   Frame frame;
   frame.clip_from_eye =
       scene.camera.clip_from_eye(static_cast<float>(options.width) / static_cast<float>(options.height));
@@ -179,13 +199,6 @@ Image render(const Scene& scene, const RenderOptions& options) {
   frame.output = options.output;
   frame.tile_size = options.tile_size;
   frame.batch_bytes = options.batch_bytes;
-  // Passes: the normal pass for SSAO, then one colour pass per sample.
-  const int passes = (want_ao ? 1 : 0) + (supersample ? options.samples : 1);
-  int pass = 0;
-  if (options.progress)
-    frame.progress = [&options, &pass, passes](int done, int total) {
-      options.progress((pass + static_cast<double>(done) / total) / passes);
-    };
 
   LightingModel model;
   model.scene_ambient = scene.ambient;
@@ -193,95 +206,97 @@ Image render(const Scene& scene, const RenderOptions& options) {
   model.viewer = options.viewer;
   model.clip_negative = options.clip_negative;
   // Meshes are checked before anything reads them (global illumination samples the
-  // emissive ones). Area lights become their samples and global illumination adds its
-  // VPLs here; the total is bounded.
+  // emissive ones). The light total is bounded.
   for (const Object& object : scene.objects) {
     if (!object.mesh) throw InputError("scene object has no mesh");
     object.mesh->validate();
   }
-  const std::vector<Light> lights = lights_to_render(scene);
+  lights = lights_to_render(scene);
   for (const Light& l : lights) model.lights.push_back(to_eye_light(l, eye_from_world));
+  const auto lighting = std::make_shared<const LightingModel>(std::move(model));
 
-  const auto shared_model = std::make_shared<const LightingModel>(std::move(model));
-  // Meshes without normals get smooth ones, made here on a copy.
-  std::vector<std::shared_ptr<const Mesh>> generated;
-  std::vector<std::shared_ptr<std::vector<Vec4>>> tangents;
-  for (const Object& object : scene.objects) {
-    const Mesh* mesh = object.mesh.get();
+  for (const Object& o : scene.objects) {
+    std::shared_ptr<const Mesh> mesh = o.mesh;
     if (mesh->normals.empty()) {
       auto with_normals = std::make_shared<Mesh>(*mesh);
       generate_smooth_normals(*with_normals);
-      generated.push_back(with_normals);
-      mesh = with_normals.get();
+      mesh = std::move(with_normals);
     }
-    const Object& o = object;
-    // Maps need texture coordinates, and normal and bump maps tangents.
     const bool maps = o.maps.any() && mesh->texcoords.size() == mesh->positions.size();
     const bool bumps = maps && (o.maps.normal.on() || o.maps.bump.on()) && options.shading == ShadingMode::kPhong;
-    if (bumps) tangents.push_back(std::make_shared<std::vector<Vec4>>(generate_tangents(*mesh)));
-    DrawState s;
-    s.lighting = shared_model;
-    s.front = o.material;
-    s.back = o.back_material.value_or(o.material);
-    if (options.energy_conserving) {
-      s.front = energy_conserving(s.front, options.reflection);
-      s.back = energy_conserving(s.back, options.reflection);
-    }
-    s.shading = options.shading;
-    s.flat_point = options.flat_point;
-    s.two_sided = options.two_sided;
-    s.separate_specular = options.separate_specular;
-    s.cull = options.cull;
-    s.normalize_normals = options.normalize_normals;
-    s.color_material = mesh->colors.empty() ? ColorMaterial::kNone : ColorMaterial::kAmbientAndDiffuse;
-    s.shader = o.shader.get();
-    if (maps && !o.shader) {
-      auto bind = [](const TextureMap& m) {
-        TextureBinding b;
-        b.texture = m.on() ? m.texture.get() : nullptr;
-        b.sampler = m.sampler;
-        return b;
-      };
-      s.textures.color = bind(o.maps.diffuse);
-      s.textures.color_env = TexEnvMode::kModulate;
-      s.textures.specular = bind(o.maps.specular);
-      s.textures.emission = bind(o.maps.emission);
-      s.textures.alpha = bind(o.maps.alpha);
-      if (bumps) {
-        s.textures.normal = bind(o.maps.normal);
-        s.textures.bump = bind(o.maps.bump);
-        s.textures.bump_scale = o.maps.bump_scale;
-      }
-      s.separate_specular = true;
-    }
     Draw d;
     d.geometry.positions3 = mesh->positions;
     d.geometry.normals = mesh->normals;
     d.geometry.colors = mesh->colors;
     d.geometry.texcoords = mesh->texcoords;
-    if (bumps) d.geometry.tangents = *tangents.back();
+    if (bumps) {
+      auto tangents = std::make_shared<const std::vector<Vec4>>(generate_tangents(*mesh));
+      d.geometry.tangents = *tangents;
+      frame.resources.push_back(std::move(tangents));
+    }
     d.geometry.indices = mesh->indices;
     d.eye_from_model = eye_from_world * o.world_from_model;
     d.eye_from_model_normal = normal_matrix(d.eye_from_model);
     d.state = static_cast<std::uint32_t>(frame.states.size());
-    frame.states.push_back(std::move(s));
+    frame.states.push_back(state_of(o, *mesh, bumps, options, lighting));
     frame.draws.push_back(d);
+    frame.resources.push_back(std::move(mesh));
   }
+  return frame;
+}
 
-  Renderer renderer = take_renderer(options.threads);
-  // Shadow maps, rendered with the same pipeline before the camera's passes.
-  std::vector<std::unique_ptr<LightShadow>> shadows;
-  if (casts_shadows(lights)) {
-    Vec3 centre;
-    float radius = 0.0f;
-    scene_bounds(scene, centre, radius);
-    shadows = render_shadow_maps(lights, frame, eye_from_world, centre, radius, *renderer.pipeline);
-    auto per_light = std::make_shared<std::vector<const LightShadow*>>();
-    for (const auto& sh : shadows) per_light->push_back(sh.get());
-    for (DrawState& st : frame.states) st.shadows = per_light;
+// Shadow maps of the lights that cast them, rendered with the same pipeline before the
+// camera's passes and shared by every draw.
+void attach_shadows(Frame& frame, const Scene& scene, const std::vector<Light>& lights,
+                    const Mat4& eye_from_world, Pipeline& pipeline) {
+  if (!casts_shadows(lights)) return;
+  Vec3 centre;
+  float radius = 0.0f;
+  scene_bounds(scene, centre, radius);
+  const auto shadows = std::make_shared<const LightShadows>(
+      render_shadow_maps(lights, frame, eye_from_world, centre, radius, pipeline));
+  for (DrawState& st : frame.states) st.shadows = shadows;
+}
+
+}  // namespace
+
+// Pipelines (with their worker threads and per-frame memory) and every buffer a render
+// needs, kept between renders.
+struct Renderer::Engine {
+  std::unique_ptr<Pipeline> pipeline;
+  int threads = -1;
+  std::vector<float> depth;
+  // For SSAO and supersampling: a pool for their per-row loops, a float RGBA image for
+  // the normal pass and the sample passes, and the SSAO inputs and factors.
+  std::unique_ptr<ThreadPool> pool;
+  std::vector<float> rgba;
+  SsaoBuffers ssao;
+  std::vector<float> ao, ao_scratch;
+  std::vector<double> resolve_sums;
+
+  void use_threads(int n) {
+    if (pipeline && threads == n) return;
+    pool.reset();
+    pipeline = std::make_unique<Pipeline>(n);
+    threads = n;
   }
+  ThreadPool* row_pool() {
+    if (!pool) pool = std::make_unique<ThreadPool>(threads);
+    return pool.get();
+  }
+  Image run_passes(Frame& frame, const Passes& passes, const RenderOptions& options);
+};
+
+// The normal pass for SSAO (when asked), then the colour pass or one pass per sample.
+Image Renderer::Engine::run_passes(Frame& frame, const Passes& passes, const RenderOptions& options) {
+  Image image(options.width, options.height, options.format);
+  const RenderOutput out = options.output;
+  int pass = 0;
+  if (options.progress)
+    frame.progress = [&options, &pass, total = passes.count](int done, int tiles) {
+      options.progress((pass + static_cast<double>(done) / tiles) / total);
+    };
   const std::size_t pixels = static_cast<std::size_t>(options.width) * options.height;
-  std::vector<float>& depth = renderer.depth;
   depth.resize(pixels);
   ColorTarget target;
   target.width = options.width;
@@ -289,93 +304,85 @@ Image render(const Scene& scene, const RenderOptions& options) {
   target.clamp = false;
   // The float image the normal pass and the sample passes render into, in linear light.
   auto float_target = [&] {
-    renderer.rgba.resize(pixels * 4);
+    rgba.resize(pixels * 4);
     ColorTarget t = target;
-    t.data = reinterpret_cast<std::uint8_t*>(renderer.rgba.data());
+    t.data = reinterpret_cast<std::uint8_t*>(rgba.data());
     t.row_stride = static_cast<std::ptrdiff_t>(options.width) * 16;
     t.format = TargetFormat::kRgba32f;
     t.gamma = Gamma::kLinear;
     return t;
   };
-  if ((want_ao || supersample) && !renderer.pool)
-    renderer.pool = std::make_unique<ThreadPool>(options.threads);
 
-  if (want_ao) {
+  if (passes.ambient_occlusion) {
     // Normals and depth first; alpha 0 marks the background.
     frame.output = RenderOutput::kNormal;
     frame.clear_color_value = {0, 0, 0, 0};
-    renderer.pipeline->render(frame, float_target(), depth.data());
+    pipeline->render(frame, float_target(), depth.data());
     ++pass;
-    ssao_buffers_from_normal_pass(depth.data(), renderer.rgba.data(), options.width, options.height,
-                                  frame.clip_from_eye, renderer.ssao);
-    renderer.ao.resize(pixels);
-    compute_ssao(renderer.ssao, options.ssao, renderer.ao.data(), renderer.pool.get(), &renderer.ao_scratch);
+    ssao_buffers_from_normal_pass(depth.data(), rgba.data(), options.width, options.height, frame.clip_from_eye,
+                                  ssao);
+    ao.resize(pixels);
+    compute_ssao(ssao, options.ssao, ao.data(), row_pool(), &ao_scratch);
     if (out == RenderOutput::kAmbientOcclusion) {
       for (int y = 0; y < options.height; ++y)
         for (int x = 0; x < options.width; ++x) {
-          const float a = renderer.ao[static_cast<std::size_t>(y) * options.width + x];
+          const float a = ao[static_cast<std::size_t>(y) * options.width + x];
           image.set_pixel(x, y, {a, a, a, 1});
         }
-      give_back(std::move(renderer));
       return image;
     }
     frame.output = out;
     frame.clear_color_value = options.background;
-    frame.ambient_occlusion = renderer.ao.data();
+    frame.ambient_occlusion = ao.data();
   }
 
-  if (!supersample) {
+  if (!passes.supersample) {
     target.data = image.data();
     target.row_stride = static_cast<std::ptrdiff_t>(image.row_bytes());
     target.format = options.format == PixelFormat::kRgba8 ? TargetFormat::kRgba8 : TargetFormat::kRgba32f;
     target.gamma = options.gamma;
-    renderer.pipeline->render(frame, target, depth.data());
+    pipeline->render(frame, target, depth.data());
     if (out == RenderOutput::kDepth) depth_to_grey(depth, frame.clip_from_eye, image);
-  } else {
-    // One render per sample with the projection moved by its offset: each sample's
-    // depth test is exact and memory does not grow with the sample count. The resolve
-    // works in linear light; gamma is applied once, at the end.
-    const std::vector<Vec2> offsets = sample_offsets(options.samples, options.sample_pattern);
-    Resolver resolver(options.width, options.height, offsets, options.filter, renderer.resolve_sums);
-    const Mat4 centre = frame.clip_from_eye;
-    const ColorTarget pass_target = float_target();
-    for (int i = 0; i < options.samples; ++i, ++pass) {
-      frame.clip_from_eye =
-          jitter_projection(centre, offsets[static_cast<std::size_t>(i)], options.width, options.height);
-      renderer.pipeline->render(frame, pass_target, depth.data());
-      resolver.add(i, renderer.rgba.data(), renderer.pool.get());
-    }
-    resolver.finish(image, options.gamma, renderer.pool.get());
+    return image;
   }
-  give_back(std::move(renderer));
+  // One render per sample with the projection moved by its offset: each sample's depth
+  // test is exact and memory does not grow with the sample count. The resolve works in
+  // linear light; gamma is applied once, at the end.
+  const std::vector<Vec2> offsets = sample_offsets(options.samples, options.sample_pattern);
+  Resolver resolver(options.width, options.height, offsets, options.filter, resolve_sums);
+  const Mat4 centre = frame.clip_from_eye;
+  const ColorTarget pass_target = float_target();
+  for (int i = 0; i < options.samples; ++i, ++pass) {
+    frame.clip_from_eye = jitter_projection(centre, offsets[static_cast<std::size_t>(i)], options.width, options.height);
+    pipeline->render(frame, pass_target, depth.data());
+    resolver.add(i, rgba.data(), row_pool());
+  }
+  resolver.finish(image, options.gamma, row_pool());
   return image;
 }
 
-}  // namespace softlight
+Renderer::Renderer() : engine_(std::make_unique<Engine>()) {}
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
-namespace softlight {
+Image Renderer::render(const Scene& scene, const RenderOptions& options) {
+  const Passes passes = plan_passes(scene, options);
+  const Mat4 eye_from_world = scene.camera.eye_from_world();
+  std::vector<Light> lights;
+  Frame frame = build_frame(scene, options, eye_from_world, lights);
+  engine_->use_threads(options.threads);
+  attach_shadows(frame, scene, lights, eye_from_world, *engine_->pipeline);
+  return engine_->run_passes(frame, passes, options);
+}
 
-void RenderOverrides::apply_to(RenderOptions& o) const {
-  if (width) o.width = *width;
-  if (height) o.height = *height;
-  if (shading) o.shading = *shading;
-  if (reflection) o.reflection = *reflection;
-  if (viewer) o.viewer = *viewer;
-  if (threads) o.threads = *threads;
-  if (tile_size) o.tile_size = *tile_size;
-  if (batch_bytes) o.batch_bytes = *batch_bytes;
-  if (background) o.background = *background;
-  if (gamma) o.gamma = *gamma;
-  if (two_sided) o.two_sided = *two_sided;
-  if (energy_conserving) o.energy_conserving = *energy_conserving;
-  if (samples) o.samples = *samples;
-  if (sample_pattern) o.sample_pattern = *sample_pattern;
-  if (filter) o.filter = *filter;
-  if (ssao) o.ssao.enabled = *ssao;
-  if (ssao_radius) o.ssao.radius = *ssao_radius;
-  if (ssao_samples) o.ssao.samples = *ssao_samples;
-  if (ssao_strength) o.ssao.strength = *ssao_strength;
-  if (ssao_blur) o.ssao.blur = *ssao_blur;
+Image render(const Scene& scene, const RenderOptions& options) {
+  static std::mutex mutex;
+  static Renderer shared;
+  std::unique_lock lock(mutex, std::try_to_lock);
+  if (lock.owns_lock()) return shared.render(scene, options);
+  Renderer own;
+  return own.render(scene, options);
 }
 
 }  // namespace softlight

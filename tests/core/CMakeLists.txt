@@ -1,3 +1,2 @@
 # tests for src/core
 softlight_test(core_test unit math_test.cpp image_test.cpp thread_pool_test.cpp)
-softlight_test(sheet_test unit sheet_test.cpp)

@@ -10,7 +10,7 @@
 #include "core/thread_pool.hpp"
 #include "raster/frame.hpp"
 #include "raster/pipeline.hpp"
-#include "softlight/demo.hpp"
+#include "tools/demo.hpp"
 #include "softlight/error.hpp"
 #include "softlight/scene.hpp"
 

@@ -10,7 +10,7 @@
 #include <cstring>
 #include <set>
 
-#include "softlight/demo.hpp"
+#include "tools/demo.hpp"
 #include "softlight/error.hpp"
 #include "softlight/scene.hpp"
 #include "softlight/scene_file.hpp"

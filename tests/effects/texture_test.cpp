@@ -1,7 +1,7 @@
 // Textures: storage and mip chains, sampling (filters, wraps, level of detail), file
 // loading and its limits, and GL's texture environment. Expected values are derived by
 // hand in the comments beside them.
-#include "softlight/texture.hpp"
+#include "softlight/texture_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@
 // <jpeglib.h> needs size_t and FILE declared first.
 #include <jpeglib.h>
 
-#include "effects/jpeg_decode.hpp"
+#include "io/jpeg_decode.hpp"
 #include "io/allocation_tracker.hpp"
 #include "softlight/error.hpp"
 #include "softlight/png.hpp"

@@ -21,7 +21,7 @@
 #include "softlight/error.hpp"
 #include "softlight/image.hpp"
 #include "softlight/mesh_io.hpp"
-#include "softlight/model_view.hpp"
+#include "tools/model_scene.hpp"
 #include "softlight/scene.hpp"
 #include "softlight/texture.hpp"
 

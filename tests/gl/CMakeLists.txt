@@ -14,4 +14,4 @@ target_link_libraries(gl_test PRIVATE softlight::gl)
 
 # Internals of the GL front end that no entry point shows, linked from its objects.
 softlight_test(gl_internal_test gl retained_merge_test.cpp)
-target_sources(gl_internal_test PRIVATE $<TARGET_OBJECTS:softlight_gl_objects>)
+target_sources(gl_internal_test PRIVATE $<TARGET_OBJECTS:softlight_layer_gl>)

@@ -9,7 +9,7 @@
 #include <cstring>
 
 #include "golden/golden.hpp"
-#include "softlight/demo.hpp"
+#include "tools/demo.hpp"
 #include "softlight/scene.hpp"
 
 namespace softlight::test {

@@ -9,7 +9,6 @@ softlight_test(scene_mesh_test unit scene_mesh_test.cpp)
 # Mesh import on tests/data/meshes and generated hostile inputs; the allocation tracker
 # shows oversized counts are refused before allocating, and nlohmann_json edits glTF
 # test inputs.
-find_package(nlohmann_json 3 REQUIRED)
 softlight_test(mesh_import_test unit mesh_import_test.cpp allocation_tracker.cpp)
 target_link_libraries(mesh_import_test PRIVATE nlohmann_json::nlohmann_json)
 # Texture maps from scene and MTL files.

@@ -9,7 +9,7 @@
 
 #include "softlight/error.hpp"
 #include "softlight/mesh_io.hpp"
-#include "softlight/model_view.hpp"
+#include "tools/model_scene.hpp"
 #include "softlight/png.hpp"
 #include "softlight/scene_file.hpp"
 

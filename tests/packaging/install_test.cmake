@@ -50,6 +50,24 @@ function(check_links executable)
   endif()
 endfunction()
 
+# The README's C++ example: the first ```cpp block after "## The C++ API".
+file(READ ${SOURCE_DIR}/README.md readme)
+string(FIND "${readme}" "## The C++ API" api_at)
+if(api_at EQUAL -1)
+  message(FATAL_ERROR "README.md has no \"## The C++ API\" section")
+endif()
+string(SUBSTRING "${readme}" ${api_at} -1 readme)
+string(FIND "${readme}" "```cpp\n" block_at)
+if(block_at EQUAL -1)
+  message(FATAL_ERROR "README.md's C++ API section has no ```cpp block")
+endif()
+math(EXPR block_at "${block_at} + 7")
+string(SUBSTRING "${readme}" ${block_at} -1 readme)
+string(FIND "${readme}" "```" block_end)
+string(SUBSTRING "${readme}" 0 ${block_end} readme_example)
+set(readme_example_file ${WORK_DIR}/readme_example.cpp)
+file(WRITE ${readme_example_file} "${readme_example}")
+
 # find_package(softlight)
 set(consumer_build ${WORK_DIR}/cmake-consumer)
 set(generator_args -G ${GENERATOR})
@@ -59,13 +77,26 @@ endif()
 run("configure the find_package consumer" ${CMAKE_COMMAND}
   -S ${SOURCE_DIR}/tests/packaging/consumer -B ${consumer_build} ${generator_args}
   -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=${BUILD_TYPE}
-  -DCMAKE_C_COMPILER=${C_COMPILER} -DCMAKE_CXX_COMPILER=${CXX_COMPILER})
+  -DCMAKE_C_COMPILER=${C_COMPILER} -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
+  -DREADME_EXAMPLE=${readme_example_file})
 run("build the find_package consumer" ${CMAKE_COMMAND} --build ${consumer_build})
 check_links(${consumer_build}/gl_consumer)
 run("run gl_consumer (find_package)" ${consumer_build}/gl_consumer)
 message(STATUS "${run_output}")
 run("run cpp_consumer (find_package)" ${consumer_build}/cpp_consumer)
 message(STATUS "${run_output}")
+# The example writes sphere.png into its working folder.
+file(REMOVE ${WORK_DIR}/sphere.png)
+execute_process(COMMAND ${consumer_build}/readme_example WORKING_DIRECTORY ${WORK_DIR}
+  RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE output)
+if(NOT result EQUAL 0 OR NOT EXISTS ${WORK_DIR}/sphere.png)
+  message(FATAL_ERROR "the README's C++ example failed (${result}) or wrote no sphere.png:\n${output}")
+endif()
+file(READ ${WORK_DIR}/sphere.png png_signature LIMIT 8 HEX)
+if(NOT png_signature STREQUAL "89504e470d0a1a0a")
+  message(FATAL_ERROR "the README's C++ example wrote sphere.png that is not a PNG (${png_signature})")
+endif()
+message(STATUS "run the README's C++ example: ok (sphere.png)")
 
 # pkg-config, with only the scratch prefix on its path
 find_program(PKG_CONFIG NAMES pkg-config pkgconf REQUIRED)

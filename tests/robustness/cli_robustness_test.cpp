@@ -22,7 +22,7 @@
 
 #include "robustness/child.hpp"
 #include "robustness/sha256.hpp"
-#include "softlight/demo.hpp"
+#include "tools/demo.hpp"
 #include "softlight/mesh_io.hpp"
 #include "softlight/scene_file.hpp"
 

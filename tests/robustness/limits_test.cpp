@@ -18,8 +18,8 @@
 #include "softlight/png.hpp"
 #include "softlight/scene.hpp"
 #include "softlight/scene_file.hpp"
-#if __has_include("softlight/texture.hpp")
-#include "softlight/texture.hpp"
+#if __has_include("softlight/texture_file.hpp")
+#include "softlight/texture_file.hpp"
 #endif
 
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "fuzz_common.hpp"
-#include "softlight/texture.hpp"
+#include "softlight/texture_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace softlight;

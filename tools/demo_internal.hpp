@@ -1,7 +1,7 @@
 // Demo scenes defined outside demo.cpp, listed in its table.
 #pragma once
 
-#include "softlight/demo.hpp"
+#include "tools/demo.hpp"
 
 namespace softlight {
 

@@ -1,9 +1,9 @@
-#include "softlight/demo.hpp"
+#include "tools/demo.hpp"
 
-#include "scene/demo_internal.hpp"
+#include "tools/demo_internal.hpp"
 
 #include "softlight/error.hpp"
-#include "softlight/sheet.hpp"
+#include "tools/sheet.hpp"
 
 namespace softlight {
 

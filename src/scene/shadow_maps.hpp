@@ -23,8 +23,7 @@ void validate_shadow(const Shadow& shadow);
 // light, null for lights without shadows. `frame` holds the camera's draws (their
 // eye_from_model is camera eye space), `world_from_eye` undoes the camera, and
 // (centre, radius) bounds the scene in world space. Renders with `pipeline`.
-std::vector<std::unique_ptr<LightShadow>> render_shadow_maps(const std::vector<Light>& lights, const Frame& frame,
-                                                             const Mat4& eye_from_world, Vec3 centre, float radius,
-                                                             Pipeline& pipeline);
+LightShadows render_shadow_maps(const std::vector<Light>& lights, const Frame& frame,
+                                const Mat4& eye_from_world, Vec3 centre, float radius, Pipeline& pipeline);
 
 }  // namespace softlight

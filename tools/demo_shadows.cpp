@@ -1,7 +1,7 @@
 // The "shadows" demo: objects on a floor lit without shadows, then by a directional
 // light, a spot light, a point light (a cube of maps) and an area light, each casting
 // shadows from maps.
-#include "scene/demo_internal.hpp"
+#include "tools/demo_internal.hpp"
 
 namespace softlight {
 

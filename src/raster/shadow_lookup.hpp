@@ -16,6 +16,6 @@ void shadow_visibility(const LightShadow& shadow, int n, const float* px, const 
 // Fills k.visibility for the first n points of k (positions and oriented normals) and
 // returns the per-light pointers for ShadePoints::visibility, or null when `shadows`
 // is empty or casts nothing.
-const float* const* shadow_factors(const std::vector<const LightShadow*>& shadows, ShadeScratch& k, int n);
+const float* const* shadow_factors(const LightShadows& shadows, ShadeScratch& k, int n);
 
 }  // namespace softlight::raster

@@ -6,6 +6,16 @@
 #include <cstddef>
 #include <cstdint>
 
+namespace softlight {
+
+// Most scans (SOS segments) a JPEG texture may have. Decoding passes over every block
+// of a scan's components once per scan, so a small progressive file with thousands of
+// nearly empty scans would keep the decoder busy for a long time; encoders write about
+// 10 (libjpeg's progressive script for a colour image has 10).
+constexpr int kMaxJpegScans = 256;
+
+}  // namespace softlight
+
 namespace softlight::jpeg {
 
 // Room for a refusal's message: libjpeg's own text (at most 200 bytes,

@@ -17,7 +17,7 @@
 #include <jerror.h>
 #include <jpeglib.h>
 
-#include "softlight/texture.hpp"
+#include "softlight/texture_file.hpp"
 
 namespace softlight::jpeg {
 

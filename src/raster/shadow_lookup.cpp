@@ -1,4 +1,4 @@
-#include "raster/shadow.hpp"
+#include "raster/shadow_lookup.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -89,9 +89,9 @@ void shadow_visibility(const LightShadow& shadow, int n, const float* px, const 
   }
 }
 
-const float* const* shadow_factors(const std::vector<const LightShadow*>& shadows, ShadeScratch& k, int n) {
+const float* const* shadow_factors(const LightShadows& shadows, ShadeScratch& k, int n) {
   bool any = false;
-  for (const LightShadow* s : shadows) any = any || s != nullptr;
+  for (const auto& s : shadows) any = any || s != nullptr;
   if (!any) return nullptr;
   k.visibility.resize(shadows.size() * ShadeScratch::kCapacity);
   k.visibility_of.assign(shadows.size(), nullptr);

@@ -1,5 +1,5 @@
 // compose_sheet: the layout arithmetic documented in include/softlight/sheet.hpp.
-#include "softlight/sheet.hpp"
+#include "tools/sheet.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -8,7 +8,7 @@
 #include <string>
 
 #include "softlight/error.hpp"
-#include "text.hpp"
+#include "tools/text.hpp"
 
 namespace softlight {
 namespace {

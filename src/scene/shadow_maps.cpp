@@ -1,4 +1,4 @@
-#include "scene/shadows.hpp"
+#include "scene/shadow_maps.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -83,10 +83,9 @@ void validate_shadow(const Shadow& s) {
     if (!(v >= 0.0f && v <= 1e6f)) throw InputError("shadow biases must be finite and >= 0");
 }
 
-std::vector<std::unique_ptr<LightShadow>> render_shadow_maps(const std::vector<Light>& lights, const Frame& frame,
-                                                             const Mat4& eye_from_world, Vec3 centre, float radius,
-                                                             Pipeline& pipeline) {
-  std::vector<std::unique_ptr<LightShadow>> out(lights.size());
+LightShadows render_shadow_maps(const std::vector<Light>& lights, const Frame& frame,
+                                const Mat4& eye_from_world, Vec3 centre, float radius, Pipeline& pipeline) {
+  LightShadows out(lights.size());
   std::uint64_t bytes = 0;
   for (const Light& l : lights) {
     const Shadow& s = shadow_of(l);
@@ -105,7 +104,7 @@ std::vector<std::unique_ptr<LightShadow>> render_shadow_maps(const std::vector<L
     const Light& l = lights[i];
     const Shadow& s = shadow_of(l);
     if (!s.enabled) continue;
-    auto shadow = std::make_unique<LightShadow>();
+    auto shadow = std::make_shared<LightShadow>();
     shadow->bias = s.bias;
     shadow->bias_texels = s.bias == 0.0f ? 1.0f : 0.0f;
     shadow->normal_offset = s.normal_offset;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <memory>
 
-#include "scene/demo_internal.hpp"
+#include "tools/demo_internal.hpp"
 
 namespace softlight {
 

@@ -1,12 +1,12 @@
 // The built-in 8x8 bitmap font and text drawing.
-#include "text.hpp"
+#include "tools/text.hpp"
 
 #include <algorithm>
 #include <cstring>
 #include <limits>
 
 #include "softlight/error.hpp"
-#include "softlight/sheet.hpp"
+#include "tools/sheet.hpp"
 
 namespace softlight {
 namespace text {

@@ -1,4 +1,4 @@
-#include "softlight/scene_vary.hpp"
+#include "tools/scene_vary.hpp"
 
 #include <nlohmann/json.hpp>
 

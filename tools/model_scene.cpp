@@ -1,4 +1,4 @@
-#include "softlight/model_view.hpp"
+#include "tools/model_scene.hpp"
 
 #include <algorithm>
 #include <cmath>

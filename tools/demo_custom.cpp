@@ -2,7 +2,7 @@
 // cel shader (the two shaders of examples/shaders) on the same objects.
 #include <memory>
 
-#include "scene/demo_internal.hpp"
+#include "tools/demo_internal.hpp"
 #include "shaders/rim.hpp"
 #include "shaders/toon.hpp"
 

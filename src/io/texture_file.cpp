@@ -25,9 +25,9 @@
 #include "jpeg_decode.hpp"
 #include "softlight/error.hpp"
 #include "softlight/png.hpp"
-#include "softlight/texture.hpp"
+#include "softlight/texture_file.hpp"
 #include "stb_image_decode.hpp"
-#include "texture_rgba8.hpp"
+#include "effects/texture_rgba8.hpp"
 
 namespace softlight {
 

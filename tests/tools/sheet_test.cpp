@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "core/text.hpp"
+#include "tools/text.hpp"
 #include "softlight/error.hpp"
 #include "softlight/png.hpp"
-#include "softlight/sheet.hpp"
+#include "tools/sheet.hpp"
 
 namespace softlight {
 namespace {

@@ -8,6 +8,7 @@
 #include "softlight/image.hpp"
 #include "softlight/render.hpp"
 #include "softlight/scene.hpp"
+#include "tools/render_overrides.hpp"
 
 namespace softlight {
 

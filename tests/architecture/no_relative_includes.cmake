@@ -1,0 +1,17 @@
+# Fails when a file of src/ or tools/ includes through "../": such a path would reach a
+# folder the layer's view does not hold, around the build's layer rule.
+file(GLOB_RECURSE sources ${SOURCE_DIR}/src/* ${SOURCE_DIR}/tools/*)
+set(found "")
+foreach(file IN LISTS sources)
+  if(NOT file MATCHES "\\.(cpp|hpp|inl|h|def)$")
+    continue()
+  endif()
+  file(STRINGS ${file} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[\"<][^\">]*\\.\\./")
+  foreach(line IN LISTS lines)
+    string(APPEND found "  ${file}: ${line}\n")
+  endforeach()
+endforeach()
+if(found)
+  message(FATAL_ERROR "includes through \"../\" go around the layers:\n${found}")
+endif()
+message(STATUS "no include of src/ or tools/ goes through ../")
