@@ -1,4 +1,4 @@
-softlight_test(scene_test unit shading_test.cpp global_illumination_test.cpp)
+softlight_test(scene_test unit shading_test.cpp global_illumination_test.cpp renderer_test.cpp)
 # Custom shading hooks and the examples in examples/.
 softlight_test(custom_shader_test unit custom_shader_test.cpp)
 target_include_directories(custom_shader_test PRIVATE ${PROJECT_SOURCE_DIR}/examples)
