@@ -8,9 +8,9 @@ add_library(softlight_tools STATIC
   demo.cpp demo_custom.cpp demo_shadows.cpp demo_textures.cpp
   model_scene.cpp render_overrides.cpp scene_vary.cpp sheet.cpp text.cpp)
 target_include_directories(softlight_tools PUBLIC $<BUILD_INTERFACE:${view}>)
-# The custom-shading demo uses the example shaders of examples/shaders.
-target_include_directories(softlight_tools PRIVATE ${PROJECT_SOURCE_DIR}/examples)
-target_link_libraries(softlight_tools PUBLIC softlight::softlight PRIVATE nlohmann_json::nlohmann_json)
+# The custom-shading demo shows the example shaders (examples/shaders).
+target_link_libraries(softlight_tools PUBLIC softlight::softlight
+  PRIVATE softlight_example_shaders nlohmann_json::nlohmann_json)
 
 find_package(CLI11 REQUIRED)
 add_executable(softlight_cli main.cpp)

@@ -44,7 +44,9 @@ Scene sphere_scene() {
   m.specular = {0.6f, 0.6f, 0.6f};
   m.shininess = 30;
   s.add(make_uv_sphere(1, 48, 24), m);
-  s.lights.push_back(PointLight{{2, 2, 3}});
+  PointLight lamp;
+  lamp.position = {2, 2, 3};
+  s.lights.push_back(lamp);
   DirectionalLight fill;
   fill.direction = {1, -0.2f, -0.5f};
   s.lights.push_back(fill);
