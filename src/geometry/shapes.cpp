@@ -115,6 +115,30 @@ class MeshBuilder {
   Mesh mesh_;
 };
 
+// A disc cap at height y: a centre and `segments` rim vertices, flat normals facing up
+// (+y) or down, texcoords by planar projection (seen from outside, u runs along +x;
+// seen from above, -z is up the texture, seen from below +z is). The rim runs
+// counter-clockwise seen from outside.
+void add_cap(MeshBuilder& b, std::int64_t seg, double r, double y, bool up) {
+  const Vec3 normal{0, up ? 1.0f : -1.0f, 0};
+  const float v_sign = up ? -0.5f : 0.5f;
+  const std::uint32_t centre = b.vertex(to_float(0, y, 0), normal, {0.5f, 0.5f});
+  for (std::int64_t j = 0; j < seg; ++j) {
+    const CosSin cs = circle_point(j, seg);
+    const Vec3 unit = around_y(cs, 1.0, 0.0);
+    b.vertex(around_y(cs, r, y), normal, {0.5f + 0.5f * unit.x, 0.5f + v_sign * unit.z});
+  }
+  for (std::int64_t j = 0; j < seg; ++j) {
+    const auto a = static_cast<std::uint32_t>(centre + 1 + j);
+    const auto next = static_cast<std::uint32_t>(centre + 1 + (j + 1) % seg);
+    if (up) {
+      b.triangle(centre, a, next);
+    } else {
+      b.triangle(centre, next, a);
+    }
+  }
+}
+
 }  // namespace
 
 // Ring 0 is the south pole (y = -radius, v = 0) and ring `rings` the north pole (v = 1);
@@ -280,30 +304,8 @@ Mesh make_cylinder(float radius, float height, int segments) {
     b.quad(bottom, bottom + 1, top + 1, top);
   }
 
-  for (int cap = 0; cap < 2; ++cap) {
-    const bool is_top = cap == 0;
-    const double y = is_top ? y_top : y_bottom;
-    const Vec3 normal{0, is_top ? 1.0f : -1.0f, 0};
-    // Seen from above, -z is up the texture; seen from below, +z is.
-    const float v_sign = is_top ? -0.5f : 0.5f;
-    const std::uint32_t centre = b.vertex(to_float(0, y, 0), normal, {0.5f, 0.5f});
-    for (std::int64_t j = 0; j < seg; ++j) {
-      const CosSin cs = circle_point(j, seg);
-      const Vec3 p = around_y(cs, r, y);
-      const Vec3 unit = around_y(cs, 1.0, 0.0);
-      b.vertex(p, normal, {0.5f + 0.5f * unit.x, 0.5f + v_sign * unit.z});
-    }
-    for (std::int64_t j = 0; j < seg; ++j) {
-      const auto a = static_cast<std::uint32_t>(centre + 1 + j);
-      const auto next = static_cast<std::uint32_t>(centre + 1 + (j + 1) % seg);
-      // The rim runs counter-clockwise seen from +y.
-      if (is_top) {
-        b.triangle(centre, a, next);
-      } else {
-        b.triangle(centre, next, a);
-      }
-    }
-  }
+  add_cap(b, seg, r, y_top, true);
+  add_cap(b, seg, r, y_bottom, false);
   return b.take();
 }
 
@@ -346,17 +348,7 @@ Mesh make_cone(float radius, float height, int segments) {
     b.triangle(a, a + 1, static_cast<std::uint32_t>(apex_row + j));
   }
 
-  const std::uint32_t centre = b.vertex(to_float(0, y_base, 0), {0, -1, 0}, {0.5f, 0.5f});
-  for (std::int64_t j = 0; j < seg; ++j) {
-    const CosSin cs = circle_point(j, seg);
-    const Vec3 unit = around_y(cs, 1.0, 0.0);
-    b.vertex(around_y(cs, r, y_base), {0, -1, 0}, {0.5f + 0.5f * unit.x, 0.5f + 0.5f * unit.z});
-  }
-  for (std::int64_t j = 0; j < seg; ++j) {
-    // Clockwise seen from +y is counter-clockwise seen from below.
-    b.triangle(centre, static_cast<std::uint32_t>(centre + 1 + (j + 1) % seg),
-               static_cast<std::uint32_t>(centre + 1 + j));
-  }
+  add_cap(b, seg, r, y_base, false);
   return b.take();
 }
 

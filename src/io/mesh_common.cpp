@@ -203,22 +203,27 @@ void append_fan(std::vector<std::uint32_t>& indices, const std::uint32_t* corner
   }
 }
 
+namespace {
+
+// Refuses `more` items on top of `have` past `limit`, naming what they are and the field
+// of MeshLimits that sets it.
+void check_limit(const std::string& file, std::size_t have, std::size_t more, std::size_t limit,
+                 const char* what, const char* field) {
+  if (more > limit || have > limit - more)
+    fail(file, 0, 0,
+         "the model has more than " + std::to_string(limit) + " " + what + " (MeshLimits::" + field + ")");
+}
+
+}  // namespace
+
 void check_triangle_limit(const std::string& file, std::size_t have, std::size_t more,
                           const MeshLimits& limits) {
-  if (more > limits.max_triangles || have > limits.max_triangles - more) {
-    fail(file, 0, 0,
-         "the model has more than " + std::to_string(limits.max_triangles) +
-             " triangles (MeshLimits::max_triangles)");
-  }
+  check_limit(file, have, more, limits.max_triangles, "triangles", "max_triangles");
 }
 
 void check_vertex_limit(const std::string& file, std::size_t have, std::size_t more,
                         const MeshLimits& limits) {
-  if (more > limits.max_vertices || have > limits.max_vertices - more) {
-    fail(file, 0, 0,
-         "the model has more than " + std::to_string(limits.max_vertices) +
-             " vertices (MeshLimits::max_vertices)");
-  }
+  check_limit(file, have, more, limits.max_vertices, "vertices", "max_vertices");
 }
 
 bool checked_mul(std::uint64_t a, std::uint64_t b, std::uint64_t& out) {
