@@ -6,6 +6,7 @@
 #include <cstring>
 #include <new>
 
+#include "core/clamp.hpp"
 #include "gl/api.hpp"
 #include "gl/commands.hpp"
 
@@ -130,11 +131,10 @@ void Context::flush() {
 }
 
 void clear_color(Context& c, Vec4 v) {
-  auto clamp01 = [](float x) { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; };
   c.clear_color = {clamp01(v.x), clamp01(v.y), clamp01(v.z), clamp01(v.w)};
 }
 
-void clear_depth(Context& c, double d) { c.clear_depth = static_cast<float>(d > 0.0 ? (d < 1.0 ? d : 1.0) : 0.0); }
+void clear_depth(Context& c, double d) { c.clear_depth = static_cast<float>(clamp01(d)); }
 
 void clear(Context& c, GLbitfield mask) {
   constexpr GLbitfield kValid = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;

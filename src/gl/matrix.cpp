@@ -2,6 +2,7 @@
 // single precision like Mesa's; the d forms convert their arguments.
 #include <cmath>
 
+#include "core/clamp.hpp"
 #include "gl/api.hpp"
 #include "gl/commands.hpp"
 
@@ -140,9 +141,8 @@ void viewport(Context& c, GLint x, GLint y, GLsizei w, GLsizei h) {
 
 void depth_range(Context& c, double n, double f) {
   c.frame_state_changing();
-  auto clamp01 = [](double v) { return static_cast<float>(v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0); };
-  c.depth_range[0] = clamp01(n);
-  c.depth_range[1] = clamp01(f);
+  c.depth_range[0] = static_cast<float>(clamp01(n));
+  c.depth_range[1] = static_cast<float>(clamp01(f));
 }
 
 namespace api {

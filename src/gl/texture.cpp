@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 
+#include "core/clamp.hpp"
 #include "gl/api.hpp"
 #include "gl/commands.hpp"
 
@@ -140,8 +141,6 @@ Vec4 to_base_format(TextureBaseFormat base, Vec4 c) {
 }
 
 bool is_power_of_two_or_zero(GLsizei v) { return (v & (v - 1)) == 0; }
-
-float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }  // NaN -> 0
 
 // One component at `p` of `type` as a float (GL 2.1 table 2.9 for the integer types).
 float read_component(const unsigned char* p, GLenum type, bool swap) {
