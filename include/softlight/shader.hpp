@@ -12,6 +12,7 @@
 
 #include <span>
 
+#include "softlight/light.hpp"
 #include "softlight/material.hpp"
 #include "softlight/math.hpp"
 #include "softlight/render.hpp"
@@ -27,7 +28,8 @@ struct EyeLight {
   Vec3 spot_direction{0, 0, -1};  // unit, eye space
   float spot_exponent = 0;
   float spot_cutoff_degrees = 180;  // 180: no cone; a directional light's cone weighs it as a whole
-  float k0 = 1, k1 = 0, k2 = 0;
+  // Positional lights only (w == 1); d is in eye-space units.
+  Attenuation attenuation;
 };
 
 struct LightingModel;

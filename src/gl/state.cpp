@@ -76,9 +76,7 @@ EyeLight to_eye_light(const LightState& l) {
   e.spot_direction = normalize(l.spot_direction);
   e.spot_exponent = l.spot_exponent;
   e.spot_cutoff_degrees = l.spot_cutoff;
-  e.k0 = l.constant_attenuation;
-  e.k1 = l.linear_attenuation;
-  e.k2 = l.quadratic_attenuation;
+  e.attenuation = {l.constant_attenuation, l.linear_attenuation, l.quadratic_attenuation};
   return e;
 }
 

@@ -75,7 +75,7 @@ struct EyeLightBuilder {
     EyeLight e;
     e.position = to_vec4(eye_from_world.transform_point(l.position), 1.0f);
     set_colors(e, l.color);
-    set_attenuation(e, l.attenuation);
+    e.attenuation = l.attenuation;
     return e;
   }
   EyeLight operator()(const SpotLight& l) const {
@@ -85,7 +85,7 @@ struct EyeLightBuilder {
     e.spot_cutoff_degrees = l.cutoff_degrees;
     e.spot_exponent = l.exponent;
     set_colors(e, l.color);
-    set_attenuation(e, l.attenuation);
+    e.attenuation = l.attenuation;
     return e;
   }
   // An area light is many lights: render() replaces it by its samples first
@@ -98,11 +98,6 @@ struct EyeLightBuilder {
     e.ambient = c.ambient;
     e.diffuse = c.diffuse;
     e.specular = c.specular;
-  }
-  static void set_attenuation(EyeLight& e, const Attenuation& a) {
-    e.k0 = a.constant;
-    e.k1 = a.linear;
-    e.k2 = a.quadratic;
   }
 };
 }  // namespace

@@ -40,7 +40,7 @@ void accumulate_light(const EyeLight& light, float shininess, float diffuse_floo
               sdz = light.spot_direction.z;
   const float cos_cutoff = std::cos(light.spot_cutoff_degrees * 0.017453292519943295f);
   const float spot_exp = light.spot_exponent;
-  const float k0 = light.k0, k1 = light.k1, k2 = light.k2;
+  const float k0 = light.attenuation.constant, k1 = light.attenuation.linear, k2 = light.attenuation.quadratic;
   const float lar = light.ambient.x, lag = light.ambient.y, lab = light.ambient.z;
   const float ldr = light.diffuse.x, ldg = light.diffuse.y, ldb = light.diffuse.z;
   const float lsr = light.specular.x, lsg = light.specular.y, lsb = light.specular.z;

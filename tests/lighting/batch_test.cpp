@@ -114,7 +114,7 @@ LightingModel busy_model(Reflection reflection, Viewer viewer) {
   lamp.diffuse = {0.2f, 0.7f, 0.3f};
   lamp.specular = {0.5f, 0.5f, 0.5f};
   EyeLight spot = test::spot_light({-1, 2, 0}, normalize(Vec3{0.1f, -0.2f, -1}), 25, 8);
-  spot.k1 = 0.05f;
+  spot.attenuation.linear = 0.05f;
   spot.ambient = {0.0f, 0.1f, 0.0f};
   spot.diffuse = {0.6f, 0.6f, 1.0f};
   EyeLight wide = test::spot_light({0, -3, -2}, {0, 1, 0}, 180, 5);

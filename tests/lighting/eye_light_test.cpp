@@ -36,9 +36,9 @@ TEST(ToEyeLight, DirectionalPointsTowardsTheLight) {
   EXPECT_EQ(e.diffuse, (Vec3{0.4f, 0.5f, 0.6f}));
   EXPECT_EQ(e.specular, (Vec3{0.7f, 0.8f, 0.9f}));
   // No attenuation and no cone for directional lights.
-  EXPECT_EQ(e.k0, 1);
-  EXPECT_EQ(e.k1, 0);
-  EXPECT_EQ(e.k2, 0);
+  EXPECT_EQ(e.attenuation.constant, 1);
+  EXPECT_EQ(e.attenuation.linear, 0);
+  EXPECT_EQ(e.attenuation.quadratic, 0);
   EXPECT_EQ(e.spot_cutoff_degrees, 180);
 }
 
@@ -69,9 +69,9 @@ TEST(ToEyeLight, PointPositionIsTransformed) {
   // translate(0, 0, -5): (1, 2, 3 - 5) = (1, 2, -2), w = 1.
   EyeLight e = to_eye_light(l, translate({0, 0, -5}));
   EXPECT_TRUE(near4(e.position, {1, 2, -2, 1}));
-  EXPECT_EQ(e.k0, 0.5f);
-  EXPECT_EQ(e.k1, 0.25f);
-  EXPECT_EQ(e.k2, 0.125f);
+  EXPECT_EQ(e.attenuation.constant, 0.5f);
+  EXPECT_EQ(e.attenuation.linear, 0.25f);
+  EXPECT_EQ(e.attenuation.quadratic, 0.125f);
   EXPECT_EQ(e.diffuse, (Vec3{0.3f, 0.6f, 0.9f}));
   EXPECT_EQ(e.spot_cutoff_degrees, 180);  // a point light has no cone
   // translate(0, 0, -5) * rotate(90, z): rotate first, (x, y) -> (-y, x): (-2, 1, 3);
@@ -93,9 +93,9 @@ TEST(ToEyeLight, SpotDirectionIsTransformedAndNormalized) {
   EXPECT_TRUE(near_abs(e.spot_direction, {0, -1, 0}, 1e-6f));
   EXPECT_EQ(e.spot_cutoff_degrees, 30);
   EXPECT_EQ(e.spot_exponent, 7);
-  EXPECT_EQ(e.k0, 1);
-  EXPECT_EQ(e.k1, 0);
-  EXPECT_FLOAT_EQ(e.k2, 0.25f);  // 1 / 2^2
+  EXPECT_EQ(e.attenuation.constant, 1);
+  EXPECT_EQ(e.attenuation.linear, 0);
+  EXPECT_FLOAT_EQ(e.attenuation.quadratic, 0.25f);  // 1 / 2^2
 
   // R_x(90): position (0, 4, 0) -> (0, 0, 4); direction (0, -1, 0) -> (0, 0, -1).
   e = to_eye_light(l, kRotX90);

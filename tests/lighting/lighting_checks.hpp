@@ -91,9 +91,9 @@ inline EyeLight directional(Vec3 to_light) {
 inline EyeLight point_light(Vec3 position, float k0 = 1, float k1 = 0, float k2 = 0) {
   EyeLight l = directional({0, 0, 1});
   l.position = {position.x, position.y, position.z, 1.0f};
-  l.k0 = k0;
-  l.k1 = k1;
-  l.k2 = k2;
+  l.attenuation.constant = k0;
+  l.attenuation.linear = k1;
+  l.attenuation.quadratic = k2;
   return l;
 }
 

@@ -53,9 +53,9 @@ TEST(LightingAmbient, PerLightAmbientIsAttenuatedAndSpotWeighted) {
   model.scene_ambient = {0.2f, 0.2f, 0.2f};
   // Spot at the eye pointing down -z, cutoff 45, exponent 2, att 1 / (1 + 0.5 d + 0.25 d^2).
   EyeLight light = spot_light({0, 0, 0}, {0, 0, -1}, 45, 2);
-  light.k0 = 1;
-  light.k1 = 0.5f;
-  light.k2 = 0.25f;
+  light.attenuation.constant = 1;
+  light.attenuation.linear = 0.5f;
+  light.attenuation.quadratic = 0.25f;
   light.ambient = {0.4f, 0.8f, 1.0f};
   model.lights = {light};
   Material m = black_material();
@@ -380,9 +380,9 @@ TEST(LightingAttenuation, LinearFalloffPresetHalvesAtRange) {
   light.attenuation = Attenuation::linear_falloff(2);
   EyeLight e = to_eye_light(light, Mat4::identity());
   // linear_falloff(2) = 1 / (1 + d / 2): k0 = 1, k1 = 0.5, k2 = 0.
-  EXPECT_FLOAT_EQ(e.k0, 1);
-  EXPECT_FLOAT_EQ(e.k1, 0.5f);
-  EXPECT_FLOAT_EQ(e.k2, 0);
+  EXPECT_FLOAT_EQ(e.attenuation.constant, 1);
+  EXPECT_FLOAT_EQ(e.attenuation.linear, 0.5f);
+  EXPECT_FLOAT_EQ(e.attenuation.quadratic, 0);
   // At d = 2 = range: 1 / (1 + 1) = 0.5.
   expect_attenuated(shade_at_distance_two(e), 0.5f);
 }
@@ -393,9 +393,9 @@ TEST(LightingAttenuation, InverseSquarePreset) {
   light.attenuation = Attenuation::inverse_square(4);
   EyeLight e = to_eye_light(light, Mat4::identity());
   // inverse_square(4) = 1 / (1 + (d / 4)^2): k0 = 1, k1 = 0, k2 = 1/16.
-  EXPECT_FLOAT_EQ(e.k0, 1);
-  EXPECT_FLOAT_EQ(e.k1, 0);
-  EXPECT_FLOAT_EQ(e.k2, 0.0625f);
+  EXPECT_FLOAT_EQ(e.attenuation.constant, 1);
+  EXPECT_FLOAT_EQ(e.attenuation.linear, 0);
+  EXPECT_FLOAT_EQ(e.attenuation.quadratic, 0.0625f);
   // At d = 2: 1 / (1 + 4/16) = 0.8.
   expect_attenuated(shade_at_distance_two(e), 0.8f);
   // At d = 4 = range: 1 / (1 + 1) = 0.5 (light at z = 2, point at z = -2).
@@ -407,9 +407,9 @@ TEST(LightingAttenuation, DirectionalLightsAreNeverAttenuated) {
   // k0..k2 set as if for a strong falloff, but w = 0: att = 1, so the terms are the
   // unattenuated 0.2, 0.8, 1 (L = (0, 0, 1) as for the point light above).
   EyeLight light = directional({0, 0, 1});
-  light.k0 = 4;
-  light.k1 = 3;
-  light.k2 = 2;
+  light.attenuation.constant = 4;
+  light.attenuation.linear = 3;
+  light.attenuation.quadratic = 2;
   expect_attenuated(shade_at_distance_two(light), 1.0f);
 }
 
@@ -501,8 +501,8 @@ TEST(LightingSpot, AttenuationAndSpotMultiply) {
   // 30 degrees off axis at d = 2 with att = 1 / (k2 d^2) = 1 / (0.5 * 4) = 0.5 and
   // spot = cos^2 30 = 0.75: diffuse = 0.8 * 0.5 * 0.75 = 0.3.
   EyeLight spot = spot_light({0, 0, 0}, {0, 0, -1}, 60, 2);
-  spot.k0 = 0;
-  spot.k2 = 0.5f;
+  spot.attenuation.constant = 0;
+  spot.attenuation.quadratic = 0.5f;
   EXPECT_TRUE(near_rel(shade_under_spot(spot, off_axis(30)).diffuse, gray(0.3f)));
 }
 
