@@ -218,7 +218,7 @@ void write_output(const Image& image, const std::string& path, Gamma gamma) {
   if (path == "-") {
     std::vector<std::uint8_t> png = encode_png(image, gamma);
     if (std::fwrite(png.data(), 1, png.size(), stdout) != png.size() || std::fflush(stdout) != 0)
-      throw LimitError("cannot write to standard output");
+      throw IoError("cannot write to standard output");
     return;
   }
   write_png(image, path, gamma);

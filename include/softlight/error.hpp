@@ -30,8 +30,17 @@ class InputError : public Error {
   int line_ = 0, column_ = 0;
 };
 
-// A request beyond a documented limit (image size, memory) or an I/O failure.
+// A request beyond a documented limit (image size, counts, memory). The GL front end
+// reports it as GL_OUT_OF_MEMORY, as it does std::bad_alloc.
 class LimitError : public Error {
+ public:
+  using Error::Error;
+};
+
+// An operating-system failure reading or writing a file or stream the input itself
+// did not cause (a full disk, a missing output folder, permissions); the message names
+// the path and the system's reason.
+class IoError : public Error {
  public:
   using Error::Error;
 };

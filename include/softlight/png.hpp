@@ -16,7 +16,7 @@ std::vector<std::uint8_t> encode_png(const Image& image, Gamma gamma = Gamma::kL
 
 // Writes encode_png(image) to `path` through a temporary file in the same folder that
 // is renamed over `path` only once it is complete, so a failure never leaves a partial
-// file nor touches an existing one. Throws LimitError naming the path on I/O failure.
+// file nor touches an existing one. Throws IoError naming the path on I/O failure.
 void write_png(const Image& image, const std::string& path, Gamma gamma = Gamma::kLinear);
 
 // Decodes any PNG (grey, grey+alpha, palette, RGB, RGBA; 1 to 16 bits; interlaced)

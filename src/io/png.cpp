@@ -200,7 +200,7 @@ std::string os_error(int error_number) { return std::strerror(error_number); }
 
 [[noreturn]] void throw_write_error(const std::string& path, const std::string& what,
                                     int error_number) {
-  throw LimitError("cannot write PNG '" + path + "': " + what + ": " + os_error(error_number));
+  throw IoError("cannot write PNG '" + path + "': " + what + ": " + os_error(error_number));
 }
 
 // Writes all of `bytes` to `fd`, retrying short writes and interruptions. Returns 0 or

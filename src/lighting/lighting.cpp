@@ -1,8 +1,9 @@
 #include "lighting/lighting.hpp"
 
+#include <stdexcept>
+
 #include "lighting/fast_pow.hpp"
 #include "lighting/kernels.hpp"
-#include "softlight/error.hpp"
 
 namespace softlight {
 
@@ -89,9 +90,10 @@ struct EyeLightBuilder {
     return e;
   }
   // An area light is many lights: render() replaces it by its samples first
-  // (expand_area_lights); one EyeLight cannot stand for it.
+  // (expand_area_lights); one EyeLight cannot stand for it. Reaching this is a broken
+  // precondition of the caller, not bad input.
   EyeLight operator()(const AreaLight&) const {
-    throw InputError(
+    throw std::logic_error(
         "an area light must be expanded into its samples (expand_area_lights) before to_eye_light");
   }
   static void set_colors(EyeLight& e, const LightColors& c) {

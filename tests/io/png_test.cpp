@@ -508,7 +508,7 @@ TEST(PngFile, WriteOntoDirectoryFailsCleanly) {
   try {
     write_png(distinct_image(), path.string());
     ADD_FAILURE() << "write_png onto a directory succeeded";
-  } catch (const LimitError& e) {
+  } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(std::strerror(EISDIR)), std::string::npos) << e.what();
   }
@@ -522,7 +522,7 @@ TEST(PngFile, WriteIntoMissingDirectoryNamesPathAndError) {
   try {
     write_png(distinct_image(), path.string());
     ADD_FAILURE() << "write_png into a missing directory succeeded";
-  } catch (const LimitError& e) {
+  } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(std::strerror(ENOENT)), std::string::npos) << e.what();
   }
@@ -576,7 +576,7 @@ TEST(PngFile, WriteIntoReadOnlyDirectoryLeavesExistingFile) {
     try {
       write_png(distinct_image(), path.string());
       return "write_png into a read-only directory succeeded";
-    } catch (const LimitError& e) {
+    } catch (const IoError& e) {
       const std::string message = e.what();
       if (message.find(path.string()) == std::string::npos) return "path missing: " + message;
       if (message.find(std::strerror(EACCES)) == std::string::npos) return "errno missing: " + message;
@@ -612,7 +612,7 @@ TEST(PngFile, FailedWriteMidwayRemovesTemporaryAndKeepsExistingFile) {
   bool threw = false;
   try {
     write_png(noisy, path.string());
-  } catch (const LimitError& e) {
+  } catch (const IoError& e) {
     threw = true;
     message = e.what();
   }

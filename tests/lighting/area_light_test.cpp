@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "lighting/lighting.hpp"
 #include "softlight/error.hpp"
@@ -241,8 +242,8 @@ TEST(AreaLight, ExpansionReplacesOnlyAreaLights) {
   EXPECT_TRUE(std::holds_alternative<PointLight>(out[0]));
   for (int i = 1; i <= 6; ++i) EXPECT_TRUE(std::holds_alternative<SpotLight>(out[i]));
   EXPECT_TRUE(std::holds_alternative<DirectionalLight>(out[7]));
-  // One EyeLight cannot stand for an area light.
-  EXPECT_THROW(to_eye_light(Light{area}, Mat4::identity()), InputError);
+  // One EyeLight cannot stand for an area light: passing one is the caller's bug.
+  EXPECT_THROW(to_eye_light(Light{area}, Mat4::identity()), std::logic_error);
 }
 
 }  // namespace
