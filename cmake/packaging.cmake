@@ -129,7 +129,8 @@ if(SOFTLIGHT_BUILD_TESTS AND TARGET softlight_gl)
       -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
       -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
       -P ${PROJECT_SOURCE_DIR}/tests/packaging/install_test.cmake)
-  set_tests_properties(packaging.install PROPERTIES LABELS gl TIMEOUT 600 RUN_SERIAL ON)
+  set_tests_properties(packaging.install PROPERTIES LABELS gl TIMEOUT 600 RUN_SERIAL ON
+    ENVIRONMENT "${SOFTLIGHT_TEST_ENVIRONMENT}")
 
   if(TARGET softlight_osmesa)
     add_test(NAME packaging.osmesa_exports
@@ -137,7 +138,8 @@ if(SOFTLIGHT_BUILD_TESTS AND TARGET softlight_gl)
         -DREFERENCE=$<TARGET_FILE:softlight_gl>
         -DCANDIDATE=$<TARGET_FILE:softlight_osmesa>
         -P ${PROJECT_SOURCE_DIR}/tests/packaging/compare_exports.cmake)
-    set_tests_properties(packaging.osmesa_exports PROPERTIES LABELS gl)
+    set_tests_properties(packaging.osmesa_exports PROPERTIES LABELS gl
+      ENVIRONMENT "${SOFTLIGHT_TEST_ENVIRONMENT}")
 
     # PyOpenGL's osmesa platform, once on libOSMesa.so.8 from this build and once on
     # Mesa's, when the Mesa comparison tests are on (they require Mesa).
@@ -186,14 +188,16 @@ if(SOFTLIGHT_BUILD_TESTS AND TARGET softlight_gl)
             --softlight $<TARGET_FILE:mesa_${program}_with_mesa>
             --softlight-env LD_LIBRARY_PATH=$<TARGET_FILE_DIR:softlight_osmesa>
             --out ${PROJECT_BINARY_DIR}/test-output/mesa ${env_args})
-        set_tests_properties(mesa.soname.${program} PROPERTIES LABELS "mesa;gl" TIMEOUT 120)
+        set_tests_properties(mesa.soname.${program} PROPERTIES LABELS "mesa;gl" TIMEOUT 120
+          ENVIRONMENT "${SOFTLIGHT_TEST_ENVIRONMENT}")
       endforeach()
 
       add_test(NAME mesa.pyopengl_osmesa
         COMMAND ${opengl_python} ${PROJECT_SOURCE_DIR}/tests/mesa/pyopengl_osmesa.py
           --softlight-dir $<TARGET_FILE_DIR:softlight_osmesa>
           --out ${PROJECT_BINARY_DIR}/test-output/mesa ${env_args})
-      set_tests_properties(mesa.pyopengl_osmesa PROPERTIES LABELS "mesa;gl" TIMEOUT 300)
+      set_tests_properties(mesa.pyopengl_osmesa PROPERTIES LABELS "mesa;gl" TIMEOUT 300
+        ENVIRONMENT "${SOFTLIGHT_TEST_ENVIRONMENT}")
     endif()
   elseif(SOFTLIGHT_MESA_TESTS)
     message(STATUS "SOFTLIGHT_OSMESA_SONAME is OFF: no PyOpenGL test, no libOSMesa.so.8 tests")

@@ -1,6 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The environment of every test: an internal error in the GL front end aborts (it only
+# prints a message in release builds otherwise), so no test can pass over a bug.
+set(SOFTLIGHT_TEST_ENVIRONMENT "SOFTLIGHT_ABORT_ON_INTERNAL_ERROR=1" CACHE INTERNAL "")
+
 # softlight_test(NAME LABEL source...): one GoogleTest binary, registered with CTest
 # test by test and labelled (unit, golden, gl, mesa, fuzz).
 function(softlight_test name label)
@@ -10,7 +14,8 @@ function(softlight_test name label)
   target_compile_definitions(${name} PRIVATE
     SOFTLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SOFTLIGHT_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS ${label} ENVIRONMENT "${SOFTLIGHT_TEST_ENVIRONMENT}")
 endfunction()
 
 add_subdirectory(core)

@@ -382,6 +382,8 @@ struct Context {
   DrawState make_draw_state() const;
   // Renders pending clears and draws into the buffer (flush.cpp).
   void flush();
+  // Drops the issued vertices, draws, their state snapshots and pending clears.
+  void discard_issued();
   // Flushes before a change of state that the whole Frame shares (projection,
   // viewport, depth range), so draws already issued keep the old value.
   void frame_state_changing() {

@@ -2,12 +2,17 @@
 // OSMesaGetProcAddress. Every GL call first finds the thread's current context (a
 // call without one does nothing, GL 2.1 section 2.1), then enforces the
 // glBegin/glEnd rule of section 2.6.3, and never lets a C++ exception reach the C
-// caller: running out of memory becomes GL_OUT_OF_MEMORY.
+// caller: running out of memory becomes GL_OUT_OF_MEMORY; any other exception is a
+// bug of softlight's and is reported as one (report_exception).
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <new>
 #include <string_view>
 
 #include "gl/api.hpp"
+#include "softlight/error.hpp"
 
 namespace softlight::gl {
 
@@ -21,6 +26,42 @@ T nothing() {
 }
 template <>
 void nothing<void>() {}
+
+// Debug builds always stop at an internal error; release builds only when asked to
+// (the test suite asks), since a program that merely uses GL should keep running.
+bool abort_on_internal_error() {
+#ifdef NDEBUG
+  const char* v = std::getenv("SOFTLIGHT_ABORT_ON_INTERNAL_ERROR");
+  return v != nullptr && std::strcmp(v, "1") == 0;
+#else
+  return true;
+#endif
+}
+
+[[gnu::cold]] void internal_error(const char* entry_point, const char* what) noexcept {
+  std::fprintf(stderr, "softlight-gl: internal error in %s: %s\n", entry_point, what);
+  if (abort_on_internal_error()) std::abort();
+}
+
+// What the exception being handled means to the GL program that called `entry_point`.
+// Only allocation failure, and the engine refusing a request beyond its limits
+// (LimitError: sizes and memory), is GL_OUT_OF_MEMORY. Anything else (an index out of
+// range, a broken precondition) is softlight's bug: GL has no error that says so and
+// GL_OUT_OF_MEMORY would send the program looking for a leak, so the GL error stays
+// as it is and the message on stderr is the report.
+[[gnu::cold]] void report_exception(Context* c, const char* entry_point) noexcept {
+  try {
+    throw;
+  } catch (const std::bad_alloc&) {
+    if (c) c->set_error(GL_OUT_OF_MEMORY);
+  } catch (const LimitError&) {
+    if (c) c->set_error(GL_OUT_OF_MEMORY);
+  } catch (const std::exception& e) {
+    internal_error(entry_point, e.what());
+  } catch (...) {
+    internal_error(entry_point, "an exception of unknown type");
+  }
+}
 }  // namespace
 
 Context* current_context() { return t_current; }
@@ -46,7 +87,7 @@ using softlight::gl::nothing;
     try {                                                                    \
       return softlight::gl::api::name SL_CALL_WITH_CONTEXT args;             \
     } catch (...) {                                                          \
-      c->set_error(GL_OUT_OF_MEMORY);                                        \
+      softlight::gl::report_exception(c, #name);                             \
       return nothing<ret>();                                                 \
     }                                                                        \
   }
@@ -57,7 +98,7 @@ using softlight::gl::nothing;
     try {                                                                    \
       return softlight::gl::api::name SL_CALL_WITH_CONTEXT args;             \
     } catch (...) {                                                          \
-      c->set_error(GL_OUT_OF_MEMORY);                                        \
+      softlight::gl::report_exception(c, #name);                             \
       return nothing<ret>();                                                 \
     }                                                                        \
   }
@@ -66,7 +107,7 @@ using softlight::gl::nothing;
     try {                                                                    \
       return softlight::gl::api::name args;                                  \
     } catch (...) {                                                          \
-      if (Context* c = softlight::gl::t_current) c->set_error(GL_OUT_OF_MEMORY); \
+      softlight::gl::report_exception(softlight::gl::t_current, #name);      \
       return nothing<ret>();                                                 \
     }                                                                        \
   }

@@ -9,6 +9,7 @@
 #include "core/clamp.hpp"
 #include "gl/api.hpp"
 #include "gl/commands.hpp"
+#include "softlight/error.hpp"
 
 namespace softlight::gl {
 
@@ -110,10 +111,19 @@ void Context::flush() {
     pipeline->render(frame, color_target(), depth.data());
   } catch (const std::bad_alloc&) {
     set_error(GL_OUT_OF_MEMORY);
-  } catch (...) {
+  } catch (const LimitError&) {
     // The engine rejects frames beyond its limits; GL has no other error for it.
     set_error(GL_OUT_OF_MEMORY);
+  } catch (...) {
+    // A bug, which the entry point reports (dispatch.cpp); what was issued is dropped
+    // all the same, so the context stays usable.
+    discard_issued();
+    throw;
   }
+  discard_issued();
+}
+
+void Context::discard_issued() {
   positions.clear();
   normals.clear();
   colors.clear();

@@ -47,7 +47,8 @@ foreach(t IN LISTS softlight_fuzz_targets)
   if(NOT SOFTLIGHT_FUZZ)
     add_test(NAME fuzz.replay.${t}
       COMMAND ${exe} ${CMAKE_CURRENT_SOURCE_DIR}/${t}/seeds ${PROJECT_SOURCE_DIR}/tests/data/regress/${t})
-    set_tests_properties(fuzz.replay.${t} PROPERTIES LABELS fuzz TIMEOUT 300)
+    set_tests_properties(fuzz.replay.${t} PROPERTIES LABELS fuzz TIMEOUT 300
+      ENVIRONMENT "${SOFTLIGHT_TEST_ENVIRONMENT}")
   endif()
 endforeach()
 add_custom_target(fuzz_targets DEPENDS ${fuzz_target_files})

@@ -12,6 +12,11 @@ softlight_test(gl_test gl
   texture_test.cpp)
 target_link_libraries(gl_test PRIVATE softlight::gl)
 
+# What an entry point reports when an allocation inside it fails or an internal error
+# escapes it; replaces operator new, so it is a binary of its own.
+softlight_test(gl_errors_test gl errors_test.cpp allocation_fault.cpp)
+target_link_libraries(gl_errors_test PRIVATE softlight::gl)
+
 # Internals of the GL front end that no entry point shows, linked from its objects.
 softlight_test(gl_internal_test gl retained_merge_test.cpp)
 target_sources(gl_internal_test PRIVATE $<TARGET_OBJECTS:softlight_gl_objects>)

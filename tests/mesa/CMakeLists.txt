@@ -109,7 +109,8 @@ foreach(program IN LISTS mesa_programs)
   add_test(NAME mesa.${program}
     COMMAND mesa_compare --name ${program} --mesa $<TARGET_FILE:mesa_${program}_with_mesa>
       ${softlight_args} --out ${mesa_output_dir} ${env_args})
-  set_tests_properties(mesa.${program} PROPERTIES LABELS mesa TIMEOUT 120)
+  set_tests_properties(mesa.${program} PROPERTIES LABELS mesa TIMEOUT 120
+    ENVIRONMENT "${SOFTLIGHT_TEST_ENVIRONMENT}")
 endforeach()
 
 # cmake/packaging.cmake runs the programs built against Mesa once more on the
