@@ -7,6 +7,7 @@
 
 #include "gl/api.hpp"
 #include "gl/commands.hpp"
+#include "raster/facing.hpp"
 
 namespace softlight::gl {
 
@@ -101,35 +102,35 @@ void for_each_polygon(GLenum mode, std::uint32_t n, Seq seq, Fn fn) {
   }
 }
 
-// Window-space facing of polygons, for glPolygonMode with GL_LINE or GL_POINT (whose
-// edges and vertices the engine never culls) and for glCullFace(GL_FRONT_AND_BACK).
-// The sign of the area in normalized device coordinates is the sign of GL's
-// window-space area (section 2.14.1, equation 2.6), as the viewport only scales and
-// translates. Polygons with a vertex at or behind the eye plane (w <= 0) have no
-// window area before clipping; they count as front-facing.
+// Window-space facing of polygons (GL 2.1 section 2.14.1, equation 2.6), for
+// glPolygonMode with GL_LINE or GL_POINT (whose edges and vertices the engine never
+// culls) and for glCullFace(GL_FRONT_AND_BACK), decided by the engine's setup rule
+// (faces_front) on the clip coordinates its vertex stage will compute: eye space first,
+// then clip space, with the viewport and buffer the draw is flushed with (a change of
+// either flushes first).
 struct Facing {
-  std::vector<Vec2> ndc;
-  std::vector<std::uint8_t> valid;
+  std::vector<Vec4> clip;
+  std::vector<Vec4> polygon;
+  WindowMapping window;
   bool ccw_front = true;
   void prepare(const Context& c, std::uint32_t first, std::uint32_t count) {
-    const Mat4 clip_from_model = c.projection.top() * c.modelview.top();
-    ndc.resize(count);
-    valid.resize(count);
-    for (std::uint32_t i = 0; i < count; ++i) {
-      const Vec4 p = clip_from_model * c.positions[first + i];
-      valid[i] = p.w > 0.0f && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.w);
-      ndc[i] = valid[i] ? Vec2{p.x / p.w, p.y / p.w} : Vec2{};
-    }
+    const Mat4& eye_from_model = c.modelview.top();
+    const Mat4& clip_from_eye = c.projection.top();
+    clip.resize(count);
+    for (std::uint32_t i = 0; i < count; ++i)
+      clip[i] = clip_from_eye * (eye_from_model * c.positions[first + i]);
+    window.viewport.x = c.viewport[0];
+    window.viewport.y = c.viewport[1];
+    window.viewport.width = c.viewport[2];
+    window.viewport.height = c.viewport[3];
+    window.target_width = c.width;
+    window.target_height = c.height;
     ccw_front = c.front_face == GL_CCW;
   }
-  bool front(const std::uint32_t* p, int k) const {
-    double area = 0;
-    for (int i = 0; i < k; ++i) {
-      if (!valid[p[i]]) return true;
-      const Vec2 a = ndc[p[i]], b = ndc[p[(i + 1) % k]];
-      area += double(a.x) * b.y - double(b.x) * a.y;
-    }
-    return (area > 0) == ccw_front;
+  bool front(const std::uint32_t* p, int k) {
+    polygon.resize(static_cast<std::size_t>(k));
+    for (int i = 0; i < k; ++i) polygon[std::size_t(i)] = clip[p[i]];
+    return faces_front(polygon, window, ccw_front);
   }
 };
 

@@ -1,2 +1,2 @@
-target_sources(softlight PRIVATE pipeline.cpp shadow.cpp)
+target_sources(softlight PRIVATE facing.cpp pipeline.cpp shadow.cpp)
 softlight_isa_variants(softlight_tile tile_isa.cpp)
