@@ -6,8 +6,10 @@
 #include <cstring>
 #include <new>
 
+#include "core/clamp.hpp"
 #include "gl/api.hpp"
 #include "gl/commands.hpp"
+#include "softlight/error.hpp"
 
 namespace softlight::gl {
 
@@ -108,10 +110,19 @@ void Context::flush() {
     pipeline->render(frame, color_target(), depth.data());
   } catch (const std::bad_alloc&) {
     set_error(GL_OUT_OF_MEMORY);
-  } catch (...) {
+  } catch (const LimitError&) {
     // The engine rejects frames beyond its limits; GL has no other error for it.
     set_error(GL_OUT_OF_MEMORY);
+  } catch (...) {
+    // A bug, which the entry point reports (dispatch.cpp); what was issued is dropped
+    // all the same, so the context stays usable.
+    discard_issued();
+    throw;
   }
+  discard_issued();
+}
+
+void Context::discard_issued() {
   positions.clear();
   normals.clear();
   colors.clear();
@@ -126,11 +137,10 @@ void Context::flush() {
 }
 
 void clear_color(Context& c, Vec4 v) {
-  auto clamp01 = [](float x) { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; };
   c.clear_color = {clamp01(v.x), clamp01(v.y), clamp01(v.z), clamp01(v.w)};
 }
 
-void clear_depth(Context& c, double d) { c.clear_depth = static_cast<float>(d > 0.0 ? (d < 1.0 ? d : 1.0) : 0.0); }
+void clear_depth(Context& c, double d) { c.clear_depth = static_cast<float>(clamp01(d)); }
 
 void clear(Context& c, GLbitfield mask) {
   constexpr GLbitfield kValid = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;

@@ -1,8 +1,9 @@
 #include "lighting/lighting.hpp"
 
+#include <stdexcept>
+
 #include "lighting/fast_pow.hpp"
 #include "lighting/kernels.hpp"
-#include "softlight/error.hpp"
 
 namespace softlight {
 
@@ -75,7 +76,7 @@ struct EyeLightBuilder {
     EyeLight e;
     e.position = to_vec4(eye_from_world.transform_point(l.position), 1.0f);
     set_colors(e, l.color);
-    set_attenuation(e, l.attenuation);
+    e.attenuation = l.attenuation;
     return e;
   }
   EyeLight operator()(const SpotLight& l) const {
@@ -85,24 +86,20 @@ struct EyeLightBuilder {
     e.spot_cutoff_degrees = l.cutoff_degrees;
     e.spot_exponent = l.exponent;
     set_colors(e, l.color);
-    set_attenuation(e, l.attenuation);
+    e.attenuation = l.attenuation;
     return e;
   }
   // An area light is many lights: render() replaces it by its samples first
-  // (expand_area_lights); one EyeLight cannot stand for it.
+  // (expand_area_lights); one EyeLight cannot stand for it. Reaching this is a broken
+  // precondition of the caller, not bad input.
   EyeLight operator()(const AreaLight&) const {
-    throw InputError(
+    throw std::logic_error(
         "an area light must be expanded into its samples (expand_area_lights) before to_eye_light");
   }
   static void set_colors(EyeLight& e, const LightColors& c) {
     e.ambient = c.ambient;
     e.diffuse = c.diffuse;
     e.specular = c.specular;
-  }
-  static void set_attenuation(EyeLight& e, const Attenuation& a) {
-    e.k0 = a.constant;
-    e.k1 = a.linear;
-    e.k2 = a.quadratic;
   }
 };
 }  // namespace
