@@ -13,6 +13,7 @@
 #include <iostream>
 #include <mutex>
 #include <new>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -20,6 +21,7 @@
 #include "softlight/error.hpp"
 #include "softlight/mesh_io.hpp"
 #include "softlight/model_view.hpp"
+#include "softlight/names.hpp"
 #include "softlight/png.hpp"
 #include "softlight/scene.hpp"
 #include "softlight/scene_file.hpp"
@@ -35,6 +37,21 @@ namespace fs = std::filesystem;
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// The names a flag takes for a setting, from the scene file's table, for CLI::IsMember
+// (which lists them in this order in help and errors).
+template <typename Enum>
+std::vector<std::string> flag_names() {
+  std::vector<std::string> out;
+  for (const NamedValue<Enum>& n : value_names<Enum>()) out.emplace_back(n.name);
+  return out;
+}
+
+// The value of a flag that CLI::IsMember has checked against flag_names<Enum>().
+template <typename Enum>
+Enum flag_value(const std::string& name) {
+  return value_from_name<Enum>(name).value();
+}
 
 // Flags shared by render, demo and compare; they override the scene's settings.
 struct CommonFlags {
@@ -53,10 +70,10 @@ struct CommonFlags {
     app->add_option("--width", width, "image width in pixels (1..16384)")->check(CLI::Range(1, kMaxImageSide));
     app->add_option("--height", height, "image height in pixels (1..16384)")->check(CLI::Range(1, kMaxImageSide));
     app->add_option("--shading", shading, "flat, gouraud or phong")
-        ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+        ->check(CLI::IsMember(flag_names<ShadingMode>()));
     app->add_option("--reflection", reflection, "phong (R.V) or blinn-phong (N.H)")
-        ->check(CLI::IsMember({"phong", "blinn-phong"}));
-    app->add_option("--viewer", viewer, "local or infinite")->check(CLI::IsMember({"local", "infinite"}));
+        ->check(CLI::IsMember(flag_names<Reflection>()));
+    app->add_option("--viewer", viewer, "local or infinite")->check(CLI::IsMember(flag_names<Viewer>()));
     app->add_option("--threads", threads, "worker threads, 0 for one per core (the image does not change)")
         ->check(CLI::Range(0, 1024));
     app->add_option("--tile-size", tile_size, "screen tile side in pixels: 8, 16, 32 or 64 (the image does not change)")
@@ -66,16 +83,16 @@ struct CommonFlags {
                     "are drawn in batches within it (the image does not change)")
         ->check(CLI::Range(64, 1 << 24));
     app->add_option("--background", background, "background colour R,G,B or R,G,B,A in 0..1");
-    app->add_option("--gamma", gamma, "output encoding: linear or srgb")->check(CLI::IsMember({"linear", "srgb"}));
+    app->add_option("--gamma", gamma, "output encoding: linear or srgb")->check(CLI::IsMember(flag_names<Gamma>()));
     app->add_flag("--quiet", quiet, "no progress line");
     app->add_flag("--energy-conserving", energy_conserving,
                   "normalise specular highlights so they keep their energy as shininess changes");
     app->add_option("--samples", samples, "anti-aliasing samples per pixel: 1, 4, 8 or 16")
         ->check(CLI::IsMember({1, 4, 8, 16}));
     app->add_option("--sample-pattern", sample_pattern, "sample positions: ordered or rotated (grid)")
-        ->check(CLI::IsMember({"ordered", "rotated"}));
+        ->check(CLI::IsMember(flag_names<SamplePattern>()));
     app->add_option("--filter", filter, "resolve filter: box (the pixel's samples) or tent (2 pixels wide)")
-        ->check(CLI::IsMember({"box", "tent"}));
+        ->check(CLI::IsMember(flag_names<ResolveFilter>()));
     app->add_option("--ssao", ssao, "screen-space ambient occlusion: on or off")
         ->check(CLI::IsMember({"on", "off"}));
     // CLI::PositiveNumber and CLI::Range let "nan" through (every comparison with NaN is
@@ -107,19 +124,15 @@ struct CommonFlags {
     if (threads >= 0) r.threads = threads;
     if (tile_size > 0) r.tile_size = tile_size;
     if (batch_kib > 0) r.batch_bytes = static_cast<std::size_t>(batch_kib) << 10;
-    if (!shading.empty())
-      r.shading = shading == "flat" ? ShadingMode::kFlat
-                                    : (shading == "gouraud" ? ShadingMode::kGouraud : ShadingMode::kPhong);
-    if (!reflection.empty()) r.reflection = reflection == "phong" ? Reflection::kPhong : Reflection::kBlinnPhong;
-    if (!viewer.empty()) r.viewer = viewer == "local" ? Viewer::kLocal : Viewer::kInfinite;
-    if (!gamma.empty()) r.gamma = gamma == "srgb" ? Gamma::kSrgb : Gamma::kLinear;
+    if (!shading.empty()) r.shading = flag_value<ShadingMode>(shading);
+    if (!reflection.empty()) r.reflection = flag_value<Reflection>(reflection);
+    if (!viewer.empty()) r.viewer = flag_value<Viewer>(viewer);
+    if (!gamma.empty()) r.gamma = flag_value<Gamma>(gamma);
     if (!background.empty()) r.background = parse_colour(background);
     if (energy_conserving) r.energy_conserving = true;
     if (samples > 0) r.samples = samples;
-    if (!sample_pattern.empty())
-      r.sample_pattern =
-          sample_pattern == "ordered" ? SamplePattern::kOrderedGrid : SamplePattern::kRotatedGrid;
-    if (!filter.empty()) r.filter = filter == "tent" ? ResolveFilter::kTent : ResolveFilter::kBox;
+    if (!sample_pattern.empty()) r.sample_pattern = flag_value<SamplePattern>(sample_pattern);
+    if (!filter.empty()) r.filter = flag_value<ResolveFilter>(filter);
     if (!ssao.empty()) r.ssao = ssao == "on";
     if (ssao_radius > 0) r.ssao_radius = ssao_radius;
     if (ssao_samples > 0) r.ssao_samples = ssao_samples;
@@ -262,13 +275,11 @@ Loaded load_input(const std::string& input, const RenderOverrides& overrides) {
 }
 
 RenderOutput parse_aov(const std::string& name) {
-  if (name == "ambient") return RenderOutput::kAmbient;
-  if (name == "diffuse") return RenderOutput::kDiffuse;
-  if (name == "specular") return RenderOutput::kSpecular;
-  if (name == "normal") return RenderOutput::kNormal;
-  if (name == "depth") return RenderOutput::kDepth;
-  if (name == "ao") return RenderOutput::kAmbientOcclusion;
-  throw UsageError("--aov: unknown output '" + name + "' (ambient, diffuse, specular, normal, depth, ao)");
+  if (const std::optional<RenderOutput> output = value_from_name<RenderOutput>(name)) return *output;
+  std::string names;
+  for (const NamedValue<RenderOutput>& n : value_names<RenderOutput>())
+    names += (names.empty() ? "" : ", ") + std::string(n.name);
+  throw UsageError("--aov: unknown output '" + name + "' (" + names + ")");
 }
 
 int run_render(const std::string& input, const CommonFlags& flags, const std::vector<std::string>& aovs) {

@@ -25,6 +25,7 @@
 #include "io/scene_json.hpp"
 #include "softlight/error.hpp"
 #include "softlight/mesh_io.hpp"
+#include "softlight/names.hpp"
 #include "scene/shadows.hpp"
 
 namespace softlight {
@@ -403,6 +404,14 @@ class Reader {
     fail(v, quote(what) + " must be " + list_quoted(options) + " (got " + describe(v) + ")");
   }
 
+  // The value the string names among `options`.
+  template <typename Enum>
+  Enum choice(const Node& v, std::string_view what, std::span<const NamedValue<Enum>> options) const {
+    std::vector<std::string_view> names;
+    for (const NamedValue<Enum>& o : options) names.push_back(o.name);
+    return options[choice(v, what, names)].value;
+  }
+
   // ---- arrays of numbers ----
 
   // The elements of an array of `min_size`..`max_size` numbers; `expected` describes
@@ -473,24 +482,15 @@ class Reader {
     if (const Node* n = doc_.find(v, "width")) options.width = integer(*n, "width", 1, kMaxImageSide);
     if (const Node* n = doc_.find(v, "height")) options.height = integer(*n, "height", 1, kMaxImageSide);
     if (const Node* n = doc_.find(v, "background")) options.background = color34(*n, "background");
-    if (const Node* n = doc_.find(v, "gamma")) {
-      constexpr std::string_view kGamma[] = {"linear", "srgb"};
-      options.gamma = choice(*n, "gamma", kGamma) == 0 ? Gamma::kLinear : Gamma::kSrgb;
-    }
+    if (const Node* n = doc_.find(v, "gamma")) options.gamma = choice(*n, "gamma", value_names<Gamma>());
     if (const Node* n = doc_.find(v, "samples")) {
       options.samples = integer(*n, "samples", 1, 16);
       if (options.samples != 1 && options.samples != 4 && options.samples != 8 && options.samples != 16)
         fail(*n, "\"samples\" must be 1, 4, 8 or 16 (got " + describe(*n) + ")");
     }
-    if (const Node* n = doc_.find(v, "sample_pattern")) {
-      constexpr std::string_view kPatterns[] = {"ordered", "rotated"};
-      options.sample_pattern = choice(*n, "sample_pattern", kPatterns) == 0 ? SamplePattern::kOrderedGrid
-                                                                            : SamplePattern::kRotatedGrid;
-    }
-    if (const Node* n = doc_.find(v, "filter")) {
-      constexpr std::string_view kFilters[] = {"box", "tent"};
-      options.filter = choice(*n, "filter", kFilters) == 0 ? ResolveFilter::kBox : ResolveFilter::kTent;
-    }
+    if (const Node* n = doc_.find(v, "sample_pattern"))
+      options.sample_pattern = choice(*n, "sample_pattern", value_names<SamplePattern>());
+    if (const Node* n = doc_.find(v, "filter")) options.filter = choice(*n, "filter", value_names<ResolveFilter>());
     if (const Node* n = doc_.find(v, "ssao")) read_ssao(*n, options.ssao);
   }
 
@@ -569,19 +569,9 @@ class Reader {
   void read_shading(const Node& v, RenderOptions& o) const {
     object(v, "shading");
     check_keys(v, kShadingKeys, "shading");
-    if (const Node* n = doc_.find(v, "mode")) {
-      constexpr std::string_view k[] = {"flat", "gouraud", "phong"};
-      constexpr ShadingMode m[] = {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong};
-      o.shading = m[choice(*n, "mode", k)];
-    }
-    if (const Node* n = doc_.find(v, "reflection")) {
-      constexpr std::string_view k[] = {"phong", "blinn-phong"};
-      o.reflection = choice(*n, "reflection", k) == 0 ? Reflection::kPhong : Reflection::kBlinnPhong;
-    }
-    if (const Node* n = doc_.find(v, "viewer")) {
-      constexpr std::string_view k[] = {"local", "infinite"};
-      o.viewer = choice(*n, "viewer", k) == 0 ? Viewer::kLocal : Viewer::kInfinite;
-    }
+    if (const Node* n = doc_.find(v, "mode")) o.shading = choice(*n, "mode", value_names<ShadingMode>());
+    if (const Node* n = doc_.find(v, "reflection")) o.reflection = choice(*n, "reflection", value_names<Reflection>());
+    if (const Node* n = doc_.find(v, "viewer")) o.viewer = choice(*n, "viewer", value_names<Viewer>());
     if (const Node* n = doc_.find(v, "two_sided")) o.two_sided = boolean(*n, "two_sided");
     if (const Node* n = doc_.find(v, "separate_specular")) o.separate_specular = boolean(*n, "separate_specular");
     if (const Node* n = doc_.find(v, "cull")) {
