@@ -281,192 +281,246 @@ struct PartBuilder {
   std::vector<std::uint32_t> indices;
 };
 
-}  // namespace
+// Reads the statements of one OBJ file into the elements they define, then turns the
+// faces into one mesh per material.
+class ObjReader {
+ public:
+  ObjReader(const std::string& path, std::string_view data, const MeshLimits& limits)
+      : path_(path), limits_(limits), sc_(data, path) {}
 
-std::vector<MeshPart> read_obj(const std::string& path, std::string_view data,
-                               const MeshLimits& limits) {
-  std::vector<Vec3> positions, normals;
-  std::vector<Vec4> colors;
-  std::vector<Vec2> texcoords;
-  std::vector<bool> zero_normal;
-  std::size_t colored_vertices = 0;
-  std::vector<Corner> corners;
-  std::vector<Face> faces;
-  std::vector<Group> groups{Group{}};
-  std::map<std::string, std::uint32_t, std::less<>> group_of{{"", 0}};
-  std::uint32_t current_group = 0;
-  MaterialLibrary library;
-  bool have_mtllib = false;
-  std::size_t triangles = 0;
-
-  LineScanner sc(data, path);
-  std::vector<Token> tok;
-  while (sc.next()) {
-    sc.tokens(tok, '#');
-    if (tok.empty()) continue;
-    const std::string_view kw = tok[0].text;
-    if (kw == "v") {
-      const std::size_t n = tok.size() - 1;
-      if (n != 3 && n != 4 && n != 6) {
-        sc.fail_at(tok[0], "v needs x y z, x y z w, or x y z r g b (got " + std::to_string(n) + " numbers)");
-      }
-      check_vertex_limit(path, positions.size(), 1, limits);
-      positions.push_back({token_float(sc, tok[1], "x coordinate"), token_float(sc, tok[2], "y coordinate"),
-                           token_float(sc, tok[3], "z coordinate")});
-      // w only weights rational free-form curves; it does not apply to polygons.
-      if (n == 4) token_float(sc, tok[4], "w coordinate");
-      if (n == 6) {
-        colors.resize(positions.size(), Vec4{1, 1, 1, 1});
-        colors.back() = {token_float(sc, tok[4], "red component"), token_float(sc, tok[5], "green component"),
-                         token_float(sc, tok[6], "blue component"), 1.0f};
-        ++colored_vertices;
-      }
-    } else if (kw == "vt") {
-      if (tok.size() < 2 || tok.size() > 4) sc.fail_at(tok[0], "vt needs 1 to 3 numbers (u [v [w]])");
-      check_vertex_limit(path, texcoords.size(), 1, limits);
-      Vec2 t{token_float(sc, tok[1], "u coordinate"), 0.0f};
-      if (tok.size() >= 3) t.y = token_float(sc, tok[2], "v coordinate");
-      if (tok.size() == 4) token_float(sc, tok[3], "w coordinate");
-      texcoords.push_back(t);
-    } else if (kw == "vn") {
-      if (tok.size() != 4) sc.fail_at(tok[0], "vn needs 3 numbers (x y z)");
-      check_vertex_limit(path, normals.size(), 1, limits);
-      const Vec3 n{token_float(sc, tok[1], "normal x"), token_float(sc, tok[2], "normal y"),
-                   token_float(sc, tok[3], "normal z")};
-      const Vec3 unit = normalize(n);
-      normals.push_back(unit);
-      zero_normal.push_back(unit == Vec3{0, 0, 0});
-    } else if (kw == "f" || kw == "fo") {
-      const std::size_t n = tok.size() - 1;
-      if (n < 3) {
-        sc.fail_at(tok[0], "face has " + std::to_string(n) + " vertices; a face needs at least 3");
-      }
-      check_triangle_limit(path, triangles, n - 2, limits);
-      if (corners.size() + n > std::numeric_limits<std::uint32_t>::max()) {
-        sc.fail_at(tok[0], "too many face corners");
-      }
-      triangles += n - 2;
-      Face face;
-      face.first = static_cast<std::uint32_t>(corners.size());
-      face.count = static_cast<std::uint32_t>(n);
-      face.group = current_group;
-      for (std::size_t i = 1; i <= n; ++i) {
-        corners.push_back(parse_corner(sc, tok[i], positions.size(), texcoords.size(), normals.size()));
-      }
-      faces.push_back(face);
-    } else if (kw == "usemtl") {
-      const std::string_view name = sc.rest_after(tok[0]);
-      if (name.empty()) sc.fail_at(tok[0], "usemtl needs a material name");
-      auto it = group_of.find(name);
-      if (it == group_of.end()) {
-        it = group_of.emplace(std::string(name), static_cast<std::uint32_t>(groups.size())).first;
-        groups.push_back(Group{std::string(name), sc.line_number(), tok[0].column});
-      }
-      current_group = it->second;
-    } else if (kw == "mtllib") {
-      const std::string_view rest = sc.rest_after(tok[0]);
-      if (rest.empty()) sc.fail_at(tok[0], "mtllib needs a file name");
-      // "mtllib a.mtl b.mtl" names two libraries, but exporters also write names with
-      // spaces: the whole rest of the line wins when it names a file.
-      std::vector<std::string> names;
-      std::error_code ec;
-      if (fs::exists(fs::path(path).parent_path() / std::string(rest), ec)) {
-        names.emplace_back(rest);
-      } else {
-        for (std::size_t i = 1; i < tok.size(); ++i) names.emplace_back(tok[i].text);
-      }
-      for (const std::string& name : names) {
-        const std::string mtl_path = resolve_inside(path, name, "mtllib", sc.line_number(), tok[0].column);
-        std::string mtl_data;
-        try {
-          mtl_data = read_file_checked(mtl_path, limits.max_file_bytes, "material library");
-        } catch (const InputError& e) {
-          sc.fail_at(tok[0], "mtllib '" + name + "': " + e.what());
-        }
-        read_mtl(mtl_path, mtl_data, library);
-      }
-      have_mtllib = true;
+  std::vector<MeshPart> read() {
+    std::vector<Token> tok;
+    while (sc_.next()) {
+      sc_.tokens(tok, '#');
+      if (!tok.empty()) read_statement(tok);
     }
+    const std::vector<const MtlEntry*> entry_of = materials_of_groups();
+    std::vector<PartBuilder> builders = share_vertices();
+    std::vector<MeshPart> parts;
+    for (std::uint32_t g : groups_by_first_use()) parts.push_back(make_part(g, entry_of[g], builders[g]));
+    return parts;
+  }
+
+ private:
+  void read_statement(const std::vector<Token>& tok) {
+    const std::string_view kw = tok[0].text;
+    if (kw == "v") read_position(tok);
+    else if (kw == "vt") read_texcoord(tok);
+    else if (kw == "vn") read_normal(tok);
+    else if (kw == "f" || kw == "fo") read_face(tok);
+    else if (kw == "usemtl") use_material(tok);
+    else if (kw == "mtllib") read_material_libraries(tok);
     // l, p, o, g, s, vp, curves and surfaces, unknown statements: not triangles.
   }
 
-  // Materials named by usemtl must exist once every mtllib has been read.
-  std::vector<const MtlEntry*> entry_of(groups.size(), nullptr);
-  std::vector<bool> used(groups.size(), false);
-  for (const Face& f : faces) used[f.group] = true;
-  for (std::size_t g = 1; g < groups.size(); ++g) {
-    if (!used[g]) continue;
-    const auto it = library.find(groups[g].material_name);
-    if (it == library.end()) {
-      fail(path, groups[g].usemtl_line, groups[g].usemtl_column,
-           "usemtl '" + groups[g].material_name + "': no such material" +
-               (have_mtllib ? " in the mtllib files" : " (the file has no mtllib)"));
+  void read_position(const std::vector<Token>& tok) {
+    const std::size_t n = tok.size() - 1;
+    if (n != 3 && n != 4 && n != 6) {
+      sc_.fail_at(tok[0], "v needs x y z, x y z w, or x y z r g b (got " + std::to_string(n) + " numbers)");
     }
-    entry_of[g] = &it->second;
+    check_vertex_limit(path_, positions_.size(), 1, limits_);
+    positions_.push_back({token_float(sc_, tok[1], "x coordinate"), token_float(sc_, tok[2], "y coordinate"),
+                          token_float(sc_, tok[3], "z coordinate")});
+    // w only weights rational free-form curves; it does not apply to polygons.
+    if (n == 4) token_float(sc_, tok[4], "w coordinate");
+    if (n == 6) {
+      colors_.resize(positions_.size(), Vec4{1, 1, 1, 1});
+      colors_.back() = {token_float(sc_, tok[4], "red component"), token_float(sc_, tok[5], "green component"),
+                        token_float(sc_, tok[6], "blue component"), 1.0f};
+      ++colored_vertices_;
+    }
   }
 
-  // One part per material, in the order the materials are first used; vertices are
-  // shared within a part where a corner repeats the same v/vt/vn triple.
-  std::vector<PartBuilder> builders(groups.size());
-  std::size_t vertices = 0;
-  std::vector<std::uint32_t> polygon;
-  for (const Face& f : faces) {
-    PartBuilder& b = builders[f.group];
-    polygon.clear();
-    for (std::uint32_t i = 0; i < f.count; ++i) {
-      const Corner& c = corners[f.first + i];
-      auto [it, inserted] = b.vertex_of.try_emplace(c, static_cast<std::uint32_t>(b.corners.size()));
-      if (inserted) {
-        check_vertex_limit(path, vertices, 1, limits);
-        ++vertices;
-        b.corners.push_back(c);
+  void read_texcoord(const std::vector<Token>& tok) {
+    if (tok.size() < 2 || tok.size() > 4) sc_.fail_at(tok[0], "vt needs 1 to 3 numbers (u [v [w]])");
+    check_vertex_limit(path_, texcoords_.size(), 1, limits_);
+    Vec2 t{token_float(sc_, tok[1], "u coordinate"), 0.0f};
+    if (tok.size() >= 3) t.y = token_float(sc_, tok[2], "v coordinate");
+    if (tok.size() == 4) token_float(sc_, tok[3], "w coordinate");
+    texcoords_.push_back(t);
+  }
+
+  void read_normal(const std::vector<Token>& tok) {
+    if (tok.size() != 4) sc_.fail_at(tok[0], "vn needs 3 numbers (x y z)");
+    check_vertex_limit(path_, normals_.size(), 1, limits_);
+    const Vec3 n{token_float(sc_, tok[1], "normal x"), token_float(sc_, tok[2], "normal y"),
+                 token_float(sc_, tok[3], "normal z")};
+    const Vec3 unit = normalize(n);
+    normals_.push_back(unit);
+    zero_normal_.push_back(unit == Vec3{0, 0, 0});
+  }
+
+  // A polygon of the current material; its corners are resolved against the elements
+  // defined so far, as relative indices require.
+  void read_face(const std::vector<Token>& tok) {
+    const std::size_t n = tok.size() - 1;
+    if (n < 3) {
+      sc_.fail_at(tok[0], "face has " + std::to_string(n) + " vertices; a face needs at least 3");
+    }
+    check_triangle_limit(path_, triangles_, n - 2, limits_);
+    if (corners_.size() + n > std::numeric_limits<std::uint32_t>::max()) {
+      sc_.fail_at(tok[0], "too many face corners");
+    }
+    triangles_ += n - 2;
+    Face face;
+    face.first = static_cast<std::uint32_t>(corners_.size());
+    face.count = static_cast<std::uint32_t>(n);
+    face.group = current_group_;
+    for (std::size_t i = 1; i <= n; ++i) {
+      corners_.push_back(parse_corner(sc_, tok[i], positions_.size(), texcoords_.size(), normals_.size()));
+    }
+    faces_.push_back(face);
+  }
+
+  // usemtl: the faces that follow belong to the named material's group, which is
+  // checked against the libraries only at the end (mtllib may come later).
+  void use_material(const std::vector<Token>& tok) {
+    const std::string_view name = sc_.rest_after(tok[0]);
+    if (name.empty()) sc_.fail_at(tok[0], "usemtl needs a material name");
+    auto it = group_of_.find(name);
+    if (it == group_of_.end()) {
+      it = group_of_.emplace(std::string(name), static_cast<std::uint32_t>(groups_.size())).first;
+      groups_.push_back(Group{std::string(name), sc_.line_number(), tok[0].column});
+    }
+    current_group_ = it->second;
+  }
+
+  void read_material_libraries(const std::vector<Token>& tok) {
+    const std::string_view rest = sc_.rest_after(tok[0]);
+    if (rest.empty()) sc_.fail_at(tok[0], "mtllib needs a file name");
+    // "mtllib a.mtl b.mtl" names two libraries, but exporters also write names with
+    // spaces: the whole rest of the line wins when it names a file.
+    std::vector<std::string> names;
+    std::error_code ec;
+    if (fs::exists(fs::path(path_).parent_path() / std::string(rest), ec)) {
+      names.emplace_back(rest);
+    } else {
+      for (std::size_t i = 1; i < tok.size(); ++i) names.emplace_back(tok[i].text);
+    }
+    for (const std::string& name : names) {
+      const std::string mtl_path = resolve_inside(path_, name, "mtllib", sc_.line_number(), tok[0].column);
+      std::string mtl_data;
+      try {
+        mtl_data = read_file_checked(mtl_path, limits_.max_file_bytes, "material library");
+      } catch (const InputError& e) {
+        sc_.fail_at(tok[0], "mtllib '" + name + "': " + e.what());
       }
-      polygon.push_back(it->second);
+      read_mtl(mtl_path, mtl_data, library_);
     }
-    append_fan(b.indices, polygon.data(), polygon.size());
+    have_mtllib_ = true;
   }
 
-  std::vector<std::uint32_t> order;  // groups by first use
-  for (const Face& f : faces) {
-    if (std::find(order.begin(), order.end(), f.group) == order.end()) order.push_back(f.group);
+  // The library entry of each group that has faces (nullptr for the rest and for the
+  // faces before any usemtl). Materials named by usemtl must exist once every mtllib
+  // has been read.
+  std::vector<const MtlEntry*> materials_of_groups() const {
+    std::vector<const MtlEntry*> entry_of(groups_.size(), nullptr);
+    std::vector<bool> used(groups_.size(), false);
+    for (const Face& f : faces_) used[f.group] = true;
+    for (std::size_t g = 1; g < groups_.size(); ++g) {
+      if (!used[g]) continue;
+      const auto it = library_.find(groups_[g].material_name);
+      if (it == library_.end()) {
+        fail(path_, groups_[g].usemtl_line, groups_[g].usemtl_column,
+             "usemtl '" + groups_[g].material_name + "': no such material" +
+                 (have_mtllib_ ? " in the mtllib files" : " (the file has no mtllib)"));
+      }
+      entry_of[g] = &it->second;
+    }
+    return entry_of;
   }
-  const bool all_colored = !positions.empty() && colored_vertices == positions.size();
-  std::vector<MeshPart> parts;
-  for (std::uint32_t g : order) {
-    PartBuilder& b = builders[g];
+
+  // Each face triangulated as a fan into its group's part; vertices are shared within
+  // a part where a corner repeats the same v/vt/vn triple.
+  std::vector<PartBuilder> share_vertices() const {
+    std::vector<PartBuilder> builders(groups_.size());
+    std::size_t vertices = 0;
+    std::vector<std::uint32_t> polygon;
+    for (const Face& f : faces_) {
+      PartBuilder& b = builders[f.group];
+      polygon.clear();
+      for (std::uint32_t i = 0; i < f.count; ++i) {
+        const Corner& c = corners_[f.first + i];
+        auto [it, inserted] = b.vertex_of.try_emplace(c, static_cast<std::uint32_t>(b.corners.size()));
+        if (inserted) {
+          check_vertex_limit(path_, vertices, 1, limits_);
+          ++vertices;
+          b.corners.push_back(c);
+        }
+        polygon.push_back(it->second);
+      }
+      append_fan(b.indices, polygon.data(), polygon.size());
+    }
+    return builders;
+  }
+
+  // One part per material, in the order the materials are first used.
+  std::vector<std::uint32_t> groups_by_first_use() const {
+    std::vector<std::uint32_t> order;
+    for (const Face& f : faces_) {
+      if (std::find(order.begin(), order.end(), f.group) == order.end()) order.push_back(f.group);
+    }
+    return order;
+  }
+
+  MeshPart make_part(std::uint32_t g, const MtlEntry* entry, PartBuilder& b) const {
     MeshPart part;
-    part.material_name = groups[g].material_name;
-    if (const MtlEntry* e = entry_of[g]) {
-      part.material = e->material;
-      part.diffuse_map = e->diffuse_map;
-      part.specular_map = e->specular_map;
-      part.bump_map = e->bump_map;
-      part.emission_map = e->emission_map;
-      part.alpha_map = e->alpha_map;
-      part.normal_map = e->normal_map;
-      part.bump_multiplier = e->bump_multiplier;
+    part.material_name = groups_[g].material_name;
+    if (entry) {
+      part.material = entry->material;
+      part.diffuse_map = entry->diffuse_map;
+      part.specular_map = entry->specular_map;
+      part.bump_map = entry->bump_map;
+      part.emission_map = entry->emission_map;
+      part.alpha_map = entry->alpha_map;
+      part.normal_map = entry->normal_map;
+      part.bump_multiplier = entry->bump_multiplier;
     }
     // Normals only when every corner has a usable one (otherwise all are generated);
-    // texcoords when any corner has one, (0, 0) for the rest.
+    // texcoords when any corner has one, (0, 0) for the rest; colours when every
+    // vertex of the file has one.
     bool has_normals = true, has_texcoords = false;
     for (const Corner& c : b.corners) {
-      if (c.vn == kNone || zero_normal[static_cast<std::size_t>(c.vn)]) has_normals = false;
+      if (c.vn == kNone || zero_normal_[static_cast<std::size_t>(c.vn)]) has_normals = false;
       if (c.vt != kNone) has_texcoords = true;
     }
+    const bool all_colored = !positions_.empty() && colored_vertices_ == positions_.size();
     Mesh& mesh = part.mesh;
     mesh.positions.reserve(b.corners.size());
     for (const Corner& c : b.corners) {
-      mesh.positions.push_back(positions[static_cast<std::size_t>(c.v)]);
-      if (has_normals) mesh.normals.push_back(normals[static_cast<std::size_t>(c.vn)]);
+      mesh.positions.push_back(positions_[static_cast<std::size_t>(c.v)]);
+      if (has_normals) mesh.normals.push_back(normals_[static_cast<std::size_t>(c.vn)]);
       if (has_texcoords) {
-        mesh.texcoords.push_back(c.vt == kNone ? Vec2{0, 0} : texcoords[static_cast<std::size_t>(c.vt)]);
+        mesh.texcoords.push_back(c.vt == kNone ? Vec2{0, 0} : texcoords_[static_cast<std::size_t>(c.vt)]);
       }
-      if (all_colored) mesh.colors.push_back(colors[static_cast<std::size_t>(c.v)]);
+      if (all_colored) mesh.colors.push_back(colors_[static_cast<std::size_t>(c.v)]);
     }
     mesh.indices = std::move(b.indices);
-    parts.push_back(std::move(part));
+    return part;
   }
-  return parts;
+
+  const std::string& path_;
+  const MeshLimits& limits_;
+  LineScanner sc_;
+  std::vector<Vec3> positions_, normals_;
+  std::vector<Vec4> colors_;  // as many as positions_ up to the last coloured vertex
+  std::vector<Vec2> texcoords_;
+  std::vector<bool> zero_normal_;
+  std::size_t colored_vertices_ = 0;
+  std::vector<Corner> corners_;
+  std::vector<Face> faces_;
+  std::vector<Group> groups_{Group{}};
+  std::map<std::string, std::uint32_t, std::less<>> group_of_{{"", 0}};
+  std::uint32_t current_group_ = 0;
+  MaterialLibrary library_;
+  bool have_mtllib_ = false;
+  std::size_t triangles_ = 0;
+};
+
+}  // namespace
+
+std::vector<MeshPart> read_obj(const std::string& path, std::string_view data, const MeshLimits& limits) {
+  return ObjReader(path, data, limits).read();
 }
 
 }  // namespace softlight::mesh_io
