@@ -32,170 +32,199 @@ inline void texcoord(float s, float t) { ::glTexCoord2f(s, t); }
 
 }  // namespace
 
+namespace {
+
+// How a quadric is drawn, from its GLU state.
+struct QuadricStyle {
+  bool outside = true;  // GLU_OUTSIDE: normals point away from the centre
+  bool tex = false;     // texture coordinates (gluQuadricTexture GL_TRUE)
+  bool smooth = false;  // GLU_SMOOTH: a normal per vertex
+  bool flat = false;    // GLU_FLAT: a normal per face; neither: GLU_NONE
+
+  explicit QuadricStyle(const GLUquadric& q)
+      : outside(q.orientation == GLU_OUTSIDE),
+        tex(q.texture),
+        smooth(q.normals == GLU_SMOOTH),
+        flat(q.normals == GLU_FLAT) {}
+};
+
+// The sphere's sines and cosines. a: around the z axis (slices); b: from +z to -z
+// (stacks). 1: vertex positions (b scaled by the radius), 2: vertex normals (b signed
+// by the orientation; a is the same as for positions), 3: face normals, half a step
+// back (for GLU_FLAT, b signed).
+struct SphereTables {
+  int slices = 0, stacks = 0;
+  float sin1a[kCacheSize], cos1a[kCacheSize], sin1b[kCacheSize], cos1b[kCacheSize];
+  float sin2b[kCacheSize], cos2b[kCacheSize];
+  float sin3a[kCacheSize], cos3a[kCacheSize], sin3b[kCacheSize], cos3b[kCacheSize];
+  const float* sin2a = sin1a;
+  const float* cos2a = cos1a;
+
+  SphereTables(double radius, int slices_in, int stacks_in, bool outside) : slices(slices_in), stacks(stacks_in) {
+    const float sign = outside ? 1.0f : -1.0f;
+    for (int i = 0; i < slices; ++i) {
+      const double angle = 2 * kPi * i / slices;
+      sin1a[i] = fsin(angle);
+      cos1a[i] = fcos(angle);
+      const double angle3 = 2 * kPi * (i - 0.5) / slices;
+      sin3a[i] = fsin(angle3);
+      cos3a[i] = fcos(angle3);
+    }
+    for (int j = 0; j <= stacks; ++j) {
+      const float angle = static_cast<float>(kPi * j / stacks);
+      sin2b[j] = sign * static_cast<float>(std::sin(static_cast<double>(angle)));
+      cos2b[j] = sign * static_cast<float>(std::cos(static_cast<double>(angle)));
+      sin1b[j] = static_cast<float>(radius * std::sin(static_cast<double>(angle)));
+      cos1b[j] = static_cast<float>(radius * std::cos(static_cast<double>(angle)));
+      const double angle3 = kPi * (j - 0.5) / stacks;
+      sin3b[j] = sign * fsin(angle3);
+      cos3b[j] = sign * fcos(angle3);
+    }
+    // The poles are points.
+    sin1b[0] = 0;
+    sin1b[stacks] = 0;
+    sin1a[slices] = sin1a[0];
+    cos1a[slices] = cos1a[0];
+    sin3a[slices] = sin3a[0];
+    cos3a[slices] = cos3a[0];
+  }
+
+  SphereTables(const SphereTables&) = delete;  // sin2a and cos2a point into this one
+  SphereTables& operator=(const SphereTables&) = delete;
+
+  // The vertex on stack j (0..stacks) at slice i (0..slices).
+  void vertex_at(int i, int j) const { vertex(sin1b[j] * sin1a[i], sin1b[j] * cos1a[i], cos1b[j]); }
+};
+
+// GLU_FILL without texture coordinates: the top (or bottom) cap as a fan around its
+// pole. (With them, each apex vertex needs its own coordinate, so the caps are strips.)
+void sphere_cap(const SphereTables& t, const QuadricStyle& style, double radius, bool top) {
+  const int slices = t.slices, stacks = t.stacks;
+  const int ring = top ? 1 : stacks - 1;
+  const float ring_sin = t.sin1b[ring], ring_z = t.cos1b[ring];
+  float nsin = 0, ncos = 0;
+  if (style.flat) {
+    nsin = t.sin3b[top ? 1 : stacks];
+    ncos = t.cos3b[top ? 1 : stacks];
+  } else if (style.smooth) {
+    nsin = t.sin2b[ring];
+    ncos = t.cos2b[ring];
+    // The pole's normal; the bottom one reads the slice cache at index `stacks`, a
+    // term that vanishes with sin2b[stacks] (zero when past the slices, as the cache
+    // holds nothing there).
+    const int k = top ? 0 : stacks;
+    const float sa = k <= slices ? t.sin2a[k] : 0.0f, ca = k <= slices ? t.cos2a[k] : 0.0f;
+    normal(sa * t.sin2b[k], ca * t.sin2b[k], t.cos2b[k]);
+  }
+  ::glBegin(GL_TRIANGLE_FAN);
+  vertex(0.0f, 0.0f, static_cast<float>(top ? radius : -radius));
+  // Walk the ring so that the fan faces outwards (or inwards).
+  const bool descending = top == style.outside;
+  for (int step = 0; step <= slices; ++step) {
+    const int i = descending ? slices - step : step;
+    if (style.smooth) {
+      normal(t.sin2a[i] * nsin, t.cos2a[i] * nsin, ncos);
+    } else if (style.flat) {
+      if (descending && i != slices) normal(t.sin3a[i + 1] * nsin, t.cos3a[i + 1] * nsin, ncos);
+      if (!descending) normal(t.sin3a[i] * nsin, t.cos3a[i] * nsin, ncos);
+    }
+    vertex(ring_sin * t.sin1a[i], ring_sin * t.cos1a[i], ring_z);
+  }
+  ::glEnd();
+}
+
+// GLU_FILL: the band between stacks j and j + 1 as one quad strip.
+void sphere_band(const SphereTables& t, const QuadricStyle& style, int j) {
+  const int slices = t.slices, stacks = t.stacks;
+  float n3s = 0, n3c = 0, n4s = 0, n4c = 0;
+  if (style.flat) {
+    n4s = t.sin3b[j + 1];
+    n4c = t.cos3b[j + 1];
+  } else if (style.smooth) {
+    const int first = style.outside ? j + 1 : j, second = style.outside ? j : j + 1;
+    n3s = t.sin2b[first];
+    n3c = t.cos2b[first];
+    n4s = t.sin2b[second];
+    n4c = t.cos2b[second];
+  }
+  // Stack j + 1 first for GLU_OUTSIDE, j first for GLU_INSIDE.
+  const int lead = style.outside ? j + 1 : j, trail = style.outside ? j : j + 1;
+  ::glBegin(GL_QUAD_STRIP);
+  for (int i = 0; i <= slices; ++i) {
+    if (style.smooth) normal(t.sin2a[i] * n3s, t.cos2a[i] * n3s, n3c);
+    const float s = 1 - static_cast<float>(i) / slices;
+    if (style.tex) texcoord(s, 1 - static_cast<float>(lead) / stacks);
+    t.vertex_at(i, lead);
+    if (style.smooth) normal(t.sin2a[i] * n4s, t.cos2a[i] * n4s, n4c);
+    if (style.flat) normal(t.sin3a[i] * n4s, t.cos3a[i] * n4s, n4c);
+    if (style.tex) texcoord(s, 1 - static_cast<float>(trail) / stacks);
+    t.vertex_at(i, trail);
+  }
+  ::glEnd();
+}
+
+void sphere_fill(const SphereTables& t, const QuadricStyle& style, double radius) {
+  int start = 0, finish = t.stacks;
+  if (!style.tex) {
+    start = 1;
+    finish = t.stacks - 1;
+    sphere_cap(t, style, radius, true);
+    sphere_cap(t, style, radius, false);
+  }
+  for (int j = start; j < finish; ++j) sphere_band(t, style, j);
+}
+
+// GLU_POINT: every vertex once, poles included slices times.
+void sphere_points(const SphereTables& t, const QuadricStyle& style) {
+  ::glBegin(GL_POINTS);
+  for (int j = 0; j <= t.stacks; ++j) {
+    for (int i = 0; i < t.slices; ++i) {
+      if (style.smooth || style.flat) normal(t.sin2a[i] * t.sin2b[j], t.cos2a[i] * t.sin2b[j], t.cos2b[j]);
+      if (style.tex) texcoord(1 - static_cast<float>(i) / t.slices, 1 - static_cast<float>(j) / t.stacks);
+      t.vertex_at(i, j);
+    }
+  }
+  ::glEnd();
+}
+
+// GLU_LINE and GLU_SILHOUETTE: rings of latitude, then meridians.
+void sphere_lines(const SphereTables& t, const QuadricStyle& style) {
+  for (int j = 1; j < t.stacks; ++j) {
+    ::glBegin(GL_LINE_STRIP);
+    for (int i = 0; i <= t.slices; ++i) {
+      if (style.flat) normal(t.sin3a[i] * t.sin2b[j], t.cos3a[i] * t.sin2b[j], t.cos2b[j]);
+      if (style.smooth) normal(t.sin2a[i] * t.sin2b[j], t.cos2a[i] * t.sin2b[j], t.cos2b[j]);
+      if (style.tex) texcoord(1 - static_cast<float>(i) / t.slices, 1 - static_cast<float>(j) / t.stacks);
+      t.vertex_at(i, j);
+    }
+    ::glEnd();
+  }
+  for (int i = 0; i < t.slices; ++i) {
+    const float sa = t.sin1a[i], ca = t.cos1a[i];
+    ::glBegin(GL_LINE_STRIP);
+    for (int j = 0; j <= t.stacks; ++j) {
+      if (style.flat) normal(sa * t.sin3b[j], ca * t.sin3b[j], t.cos3b[j]);
+      if (style.smooth) normal(sa * t.sin2b[j], ca * t.sin2b[j], t.cos2b[j]);
+      if (style.tex) texcoord(1 - static_cast<float>(i) / t.slices, 1 - static_cast<float>(j) / t.stacks);
+      vertex(sa * t.sin1b[j], ca * t.sin1b[j], t.cos1b[j]);
+    }
+    ::glEnd();
+  }
+}
+
+}  // namespace
+
 void gluSphere(GLUquadric* q, GLdouble radius, GLint slices, GLint stacks) {
   if (!q) return;
   if (slices >= kCacheSize) slices = kCacheSize - 1;
   if (stacks >= kCacheSize) stacks = kCacheSize - 1;
   if (slices < 2 || stacks < 1 || radius < 0.0) return q->error(GLU_INVALID_VALUE);
-  const bool outside = q->orientation == GLU_OUTSIDE;
-  const bool tex = q->texture;
-  const float sign = outside ? 1.0f : -1.0f;
-
-  // a: around the z axis (slices); b: from +z to -z (stacks). 1: vertex positions,
-  // 2: vertex normals, 3: face normals (half a step back, for GLU_FLAT).
-  float sin1a[kCacheSize], cos1a[kCacheSize], sin1b[kCacheSize], cos1b[kCacheSize];
-  float sin2b[kCacheSize], cos2b[kCacheSize];
-  float sin3a[kCacheSize], cos3a[kCacheSize], sin3b[kCacheSize], cos3b[kCacheSize];
-  for (int i = 0; i < slices; ++i) {
-    const double angle = 2 * kPi * i / slices;
-    sin1a[i] = fsin(angle);
-    cos1a[i] = fcos(angle);
-    const double angle3 = 2 * kPi * (i - 0.5) / slices;
-    sin3a[i] = fsin(angle3);
-    cos3a[i] = fcos(angle3);
-  }
-  for (int j = 0; j <= stacks; ++j) {
-    const float angle = static_cast<float>(kPi * j / stacks);
-    sin2b[j] = sign * static_cast<float>(std::sin(static_cast<double>(angle)));
-    cos2b[j] = sign * static_cast<float>(std::cos(static_cast<double>(angle)));
-    sin1b[j] = static_cast<float>(radius * std::sin(static_cast<double>(angle)));
-    cos1b[j] = static_cast<float>(radius * std::cos(static_cast<double>(angle)));
-    const double angle3 = kPi * (j - 0.5) / stacks;
-    sin3b[j] = sign * fsin(angle3);
-    cos3b[j] = sign * fcos(angle3);
-  }
-  // The poles are points.
-  sin1b[0] = 0;
-  sin1b[stacks] = 0;
-  sin1a[slices] = sin1a[0];
-  cos1a[slices] = cos1a[0];
-  sin3a[slices] = sin3a[0];
-  cos3a[slices] = cos3a[0];
-  const float* sin2a = sin1a;
-  const float* cos2a = cos1a;
-  const GLenum normals = q->normals;
-  const bool smooth = normals == GLU_SMOOTH, flat = normals == GLU_FLAT;
-
+  const QuadricStyle style(*q);
+  const SphereTables tables(radius, slices, stacks, style.outside);
   switch (q->draw_style) {
-    case GLU_FILL: {
-      int start = 0, finish = stacks;
-      if (!tex) {
-        // Without texture coordinates the caps are fans around the poles (with them,
-        // each apex vertex needs its own coordinate, so the caps are strips too).
-        start = 1;
-        finish = stacks - 1;
-        for (int cap = 0; cap < 2; ++cap) {
-          const bool top = cap == 0;
-          const int ring = top ? 1 : stacks - 1;
-          const float ring_sin = sin1b[ring], ring_z = cos1b[ring];
-          float nsin = 0, ncos = 0;
-          if (flat) {
-            nsin = sin3b[top ? 1 : stacks];
-            ncos = cos3b[top ? 1 : stacks];
-          } else if (smooth) {
-            nsin = sin2b[ring];
-            ncos = cos2b[ring];
-            // The pole's normal; the bottom one reads the slice cache at index
-            // `stacks`, a term that vanishes with sin2b[stacks] (zero when past the
-            // slices, as the cache holds nothing there).
-            const int k = top ? 0 : stacks;
-            const float sa = k <= slices ? sin2a[k] : 0.0f, ca = k <= slices ? cos2a[k] : 0.0f;
-            normal(sa * sin2b[k], ca * sin2b[k], cos2b[k]);
-          }
-          ::glBegin(GL_TRIANGLE_FAN);
-          vertex(0.0f, 0.0f, static_cast<float>(top ? radius : -radius));
-          // Walk the ring so that the fan faces outwards (or inwards).
-          const bool descending = top == outside;
-          for (int step = 0; step <= slices; ++step) {
-            const int i = descending ? slices - step : step;
-            if (smooth) {
-              normal(sin2a[i] * nsin, cos2a[i] * nsin, ncos);
-            } else if (flat) {
-              if (descending && i != slices) normal(sin3a[i + 1] * nsin, cos3a[i + 1] * nsin, ncos);
-              if (!descending) normal(sin3a[i] * nsin, cos3a[i] * nsin, ncos);
-            }
-            vertex(ring_sin * sin1a[i], ring_sin * cos1a[i], ring_z);
-          }
-          ::glEnd();
-        }
-      }
-      for (int j = start; j < finish; ++j) {
-        const float z_low = cos1b[j], z_high = cos1b[j + 1];
-        const float sin_low = sin1b[j], sin_high = sin1b[j + 1];
-        float n3s = 0, n3c = 0, n4s = 0, n4c = 0;
-        if (flat) {
-          n4s = sin3b[j + 1];
-          n4c = cos3b[j + 1];
-        } else if (smooth) {
-          const int first = outside ? j + 1 : j, second = outside ? j : j + 1;
-          n3s = sin2b[first];
-          n3c = cos2b[first];
-          n4s = sin2b[second];
-          n4c = cos2b[second];
-        }
-        ::glBegin(GL_QUAD_STRIP);
-        for (int i = 0; i <= slices; ++i) {
-          if (smooth) normal(sin2a[i] * n3s, cos2a[i] * n3s, n3c);
-          const float s = 1 - static_cast<float>(i) / slices;
-          if (outside) {
-            if (tex) texcoord(s, 1 - static_cast<float>(j + 1) / stacks);
-            vertex(sin_high * sin1a[i], sin_high * cos1a[i], z_high);
-          } else {
-            if (tex) texcoord(s, 1 - static_cast<float>(j) / stacks);
-            vertex(sin_low * sin1a[i], sin_low * cos1a[i], z_low);
-          }
-          if (smooth) normal(sin2a[i] * n4s, cos2a[i] * n4s, n4c);
-          if (flat) normal(sin3a[i] * n4s, cos3a[i] * n4s, n4c);
-          if (outside) {
-            if (tex) texcoord(s, 1 - static_cast<float>(j) / stacks);
-            vertex(sin_low * sin1a[i], sin_low * cos1a[i], z_low);
-          } else {
-            if (tex) texcoord(s, 1 - static_cast<float>(j + 1) / stacks);
-            vertex(sin_high * sin1a[i], sin_high * cos1a[i], z_high);
-          }
-        }
-        ::glEnd();
-      }
-      break;
-    }
-    case GLU_POINT: {
-      ::glBegin(GL_POINTS);
-      for (int j = 0; j <= stacks; ++j) {
-        const float ring_sin = sin1b[j], ring_z = cos1b[j];
-        for (int i = 0; i < slices; ++i) {
-          if (smooth || flat) normal(sin2a[i] * sin2b[j], cos2a[i] * sin2b[j], cos2b[j]);
-          if (tex) texcoord(1 - static_cast<float>(i) / slices, 1 - static_cast<float>(j) / stacks);
-          vertex(ring_sin * sin1a[i], ring_sin * cos1a[i], ring_z);
-        }
-      }
-      ::glEnd();
-      break;
-    }
-    default: {  // GLU_LINE and GLU_SILHOUETTE: rings of latitude, then meridians
-      for (int j = 1; j < stacks; ++j) {
-        const float ring_sin = sin1b[j], ring_z = cos1b[j];
-        ::glBegin(GL_LINE_STRIP);
-        for (int i = 0; i <= slices; ++i) {
-          if (flat) normal(sin3a[i] * sin2b[j], cos3a[i] * sin2b[j], cos2b[j]);
-          if (smooth) normal(sin2a[i] * sin2b[j], cos2a[i] * sin2b[j], cos2b[j]);
-          if (tex) texcoord(1 - static_cast<float>(i) / slices, 1 - static_cast<float>(j) / stacks);
-          vertex(ring_sin * sin1a[i], ring_sin * cos1a[i], ring_z);
-        }
-        ::glEnd();
-      }
-      for (int i = 0; i < slices; ++i) {
-        const float sa = sin1a[i], ca = cos1a[i];
-        ::glBegin(GL_LINE_STRIP);
-        for (int j = 0; j <= stacks; ++j) {
-          if (flat) normal(sa * sin3b[j], ca * sin3b[j], cos3b[j]);
-          if (smooth) normal(sa * sin2b[j], ca * sin2b[j], cos2b[j]);
-          if (tex) texcoord(1 - static_cast<float>(i) / slices, 1 - static_cast<float>(j) / stacks);
-          vertex(sa * sin1b[j], ca * sin1b[j], cos1b[j]);
-        }
-        ::glEnd();
-      }
-      break;
-    }
+    case GLU_FILL: sphere_fill(tables, style, radius); break;
+    case GLU_POINT: sphere_points(tables, style); break;
+    default: sphere_lines(tables, style); break;
   }
 }
 
