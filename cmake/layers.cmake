@@ -27,7 +27,7 @@ set(SOFTLIGHT_HEADERS_raster softlight/raster.hpp softlight/sampler.hpp)
 set(SOFTLIGHT_HEADERS_effects softlight/antialiasing.hpp softlight/ssao.hpp softlight/texture.hpp)
 set(SOFTLIGHT_HEADERS_scene softlight/camera.hpp softlight/global_illumination.hpp softlight/render.hpp
   softlight/scene.hpp)
-set(SOFTLIGHT_HEADERS_io softlight/mesh_io.hpp softlight/png.hpp softlight/scene_file.hpp
+set(SOFTLIGHT_HEADERS_io softlight/mesh_io.hpp softlight/names.hpp softlight/png.hpp softlight/scene_file.hpp
   softlight/texture_file.hpp)
 set(SOFTLIGHT_HEADERS_gl GL/gl.h GL/glu.h GL/osmesa.h)
 
