@@ -5,7 +5,7 @@ set(view ${PROJECT_BINARY_DIR}/layers/tools)
 file(MAKE_DIRECTORY ${view})
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${view}/tools SYMBOLIC)
 add_library(softlight_tools STATIC
-  demo.cpp demo_custom.cpp demo_shadows.cpp demo_textures.cpp
+  demo.cpp demo_builder.cpp demo_custom.cpp demo_shadows.cpp demo_textures.cpp
   model_scene.cpp render_overrides.cpp scene_vary.cpp sheet.cpp text.cpp)
 target_include_directories(softlight_tools PUBLIC $<BUILD_INTERFACE:${view}>)
 # The custom-shading demo uses the example shaders of examples/shaders.
