@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "tools/demo_internal.hpp"
+#include "tools/demo_builder.hpp"
 
 namespace softlight {
 
@@ -71,32 +72,18 @@ std::shared_ptr<const Texture> ring_height_map(int size, int n) {
 }  // namespace
 
 DemoScene textures_demo() {
-  Scene base;
-  base.camera.position = {0.0f, 2.4f, 5.2f};
-  base.camera.target = {0.0f, 0.7f, 0.0f};
-  base.camera.fov_y_degrees = 40.0f;
-  base.ambient = {0.12f, 0.12f, 0.12f};
-  Material sphere_m;
-  sphere_m.ambient = {0.3f, 0.3f, 0.3f};
-  sphere_m.diffuse = {0.9f, 0.9f, 0.9f, 1.0f};
-  sphere_m.specular = {0.6f, 0.6f, 0.6f};
-  sphere_m.shininess = 40.0f;
-  Material floor_m = sphere_m;
-  floor_m.specular = {0.25f, 0.25f, 0.25f};
-  floor_m.shininess = 20.0f;
+  Scene base = stage({0.0f, 2.4f, 5.2f}, {0.0f, 0.7f, 0.0f}, gray(0.12f), 40.0f);
+  // The same white surface; the floor's highlight duller and wider.
+  const Material sphere_m = material(gray(0.3f), {0.9f, 0.9f, 0.9f, 1.0f}, gray(0.6f), 40.0f);
+  const Material floor_m = material(gray(0.3f), {0.9f, 0.9f, 0.9f, 1.0f}, gray(0.25f), 20.0f);
   base.add(make_uv_sphere(1.0f, 96, 48), sphere_m, translate({0.0f, 1.0f, 0.0f}));
   Mesh floor = make_plane(8.0f, 8.0f, 1, 1);
   for (Vec2& t : floor.texcoords) t = t * 4.0f;  // four repeats across the floor
   base.add(std::move(floor), floor_m);
-  PointLight key;
-  key.position = {-2.5f, 4.0f, 3.0f};
-  key.color.diffuse = {0.9f, 0.88f, 0.85f};
-  base.lights.push_back(key);
-  DirectionalLight fill;
-  fill.direction = {0.6f, -0.5f, -0.6f};
-  fill.color.diffuse = {0.25f, 0.27f, 0.32f};
-  fill.color.specular = {0.0f, 0.0f, 0.0f};
-  base.lights.push_back(fill);
+  base.lights = {
+      point_light({-2.5f, 4.0f, 3.0f}, {0.9f, 0.88f, 0.85f}),                // key
+      directional({0.6f, -0.5f, -0.6f}, {0.25f, 0.27f, 0.32f}, gray(0.0f)),  // fill
+  };
 
   const auto checker = checker_texture(256, 8, {0.85f, 0.3f, 0.12f, 1.0f}, {0.95f, 0.9f, 0.75f, 1.0f});
   const auto floor_checker = checker_texture(256, 4, {0.25f, 0.28f, 0.35f, 1.0f}, {0.8f, 0.8f, 0.78f, 1.0f});
@@ -115,15 +102,9 @@ DemoScene textures_demo() {
   bump.objects[1].maps.bump.texture = heights;
   bump.objects[1].maps.bump_scale = 6.0f;
 
-  RenderOptions o;
-  o.width = 400;
-  o.height = 300;
-  o.background = {0.02f, 0.02f, 0.03f, 1.0f};
   DemoScene d{"textures", "a sphere and floor plain, with a diffuse map, with a normal map, with a bump map", {}};
-  d.panels.push_back({"no maps", base, o});
-  d.panels.push_back({"diffuse map", diffuse, o});
-  d.panels.push_back({"+ normal map", normal, o});
-  d.panels.push_back({"+ bump map", bump, o});
+  add_panels(d, panel_options(400, 300),
+             {{"no maps", base}, {"diffuse map", diffuse}, {"+ normal map", normal}, {"+ bump map", bump}});
   return d;
 }
 
