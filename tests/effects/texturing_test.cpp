@@ -222,7 +222,9 @@ Scene lit_sphere() {
   Material m = lit_material();
   m.shininess = 30;
   s.add(make_uv_sphere(1.0f, 48, 24), m);
-  s.lights.push_back(PointLight{{2, 2, 3}});
+  PointLight lamp;
+  lamp.position = {2, 2, 3};
+  s.lights.push_back(lamp);
   SpotLight spot;
   spot.position = {-2, 1, 2};
   spot.direction = {2, -1, -2};

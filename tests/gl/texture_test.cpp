@@ -650,7 +650,9 @@ TEST_F(TextureFixture, ManySingleNameGenerationsGiveDistinctUnusedNames) {
   }
   EXPECT_EQ(glGetError(), GL_NO_ERROR);
   for (GLuint name : {1u, 777u, 20000u}) {
-    if (seen.count(name)) EXPECT_EQ(glIsTexture(name), GL_FALSE);
+    if (seen.count(name)) {
+      EXPECT_EQ(glIsTexture(name), GL_FALSE);
+    }
   }
 }
 

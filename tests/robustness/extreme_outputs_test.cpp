@@ -57,7 +57,9 @@ using namespace softlight;
 TEST(TileSize, OnlyPowersOfTwoFromEightToSixtyFourAreAccepted) {
   Scene scene;
   scene.camera.position = {0, 0, 3};
-  scene.lights.push_back(PointLight{{1, 2, 3}});
+  PointLight lamp;
+  lamp.position = {1, 2, 3};
+  scene.lights.push_back(lamp);
   scene.add(make_uv_sphere(1.0f, 24, 12), Material{});
   RenderOptions o;
   o.width = 100;
