@@ -427,6 +427,45 @@ void copy_floats(GLenum pname, const GLfloat* fv, float* out) {
   const int n = value_count(pname);
   for (int i = 0; i < n; ++i) out[i] = fv[i];
 }
+
+// The entry points of glLight, glLightModel and glMaterial in every form record and
+// run one command, which takes four floats (a scalar in the first) and whether they
+// came as a vector.
+struct Param {
+  float v[4] = {0, 0, 0, 0};
+  bool vector = false;
+};
+Param scalar(float x) {
+  Param p;
+  p.v[0] = x;
+  return p;
+}
+Param vector_of(GLenum pname, const GLfloat* fv) {
+  Param p;
+  p.vector = true;
+  copy_floats(pname, fv, p.v);
+  return p;
+}
+Param vector_of(GLenum pname, const GLint* iv) {
+  Param p;
+  p.vector = true;
+  to_floats(pname, iv, p.v);
+  return p;
+}
+
+void light_command(Context& c, GLenum l, GLenum pname, const Param& p) {
+  SL_RECORD(Op::kLight, W(l), W(pname), W(p.vector ? 1u : 0u), W(p.v[0]), W(p.v[1]), W(p.v[2]), W(p.v[3]));
+  light(c, l, pname, p.v, p.vector);
+}
+void light_model_command(Context& c, GLenum pname, const Param& p) {
+  SL_RECORD(Op::kLightModel, W(pname), W(p.vector ? 1u : 0u), W(p.v[0]), W(p.v[1]), W(p.v[2]), W(p.v[3]));
+  light_model(c, pname, p.v, p.vector);
+}
+void material_command(Context& c, GLenum face, GLenum pname, const Param& p) {
+  SL_RECORD(Op::kMaterial, W(face), W(pname), W(p.vector ? 1u : 0u), W(p.v[0]), W(p.v[1]), W(p.v[2]), W(p.v[3]));
+  material(c, face, pname, p.v, p.vector);
+}
+
 }  // namespace
 
 namespace api {
@@ -451,79 +490,39 @@ void glHint(Context& c, GLenum target, GLenum mode) {
   hint(c, target, mode);
 }
 
-#define SL_LIGHT_CMD(c, light_name, pname, v, vector)                                                    \
-  SL_RECORD(Op::kLight, W(light_name), W(pname), W(vector ? 1u : 0u), W(v[0]), W(v[1]), W(v[2]), W(v[3])); \
-  light(c, light_name, pname, v, vector)
-
-void glLightf(Context& c, GLenum l, GLenum pname, GLfloat param) {
-  const float v[4] = {param, 0, 0, 0};
-  SL_LIGHT_CMD(c, l, pname, v, false);
-}
+void glLightf(Context& c, GLenum l, GLenum pname, GLfloat param) { light_command(c, l, pname, scalar(param)); }
 void glLighti(Context& c, GLenum l, GLenum pname, GLint param) {
-  const float v[4] = {static_cast<float>(param), 0, 0, 0};
-  SL_LIGHT_CMD(c, l, pname, v, false);
+  light_command(c, l, pname, scalar(static_cast<float>(param)));
 }
 void glLightfv(Context& c, GLenum l, GLenum pname, const GLfloat* params) {
-  if (!params) return;
-  float v[4] = {0, 0, 0, 0};
-  copy_floats(pname, params, v);
-  SL_LIGHT_CMD(c, l, pname, v, true);
+  if (params) light_command(c, l, pname, vector_of(pname, params));
 }
 void glLightiv(Context& c, GLenum l, GLenum pname, const GLint* params) {
-  if (!params) return;
-  float v[4] = {0, 0, 0, 0};
-  to_floats(pname, params, v);
-  SL_LIGHT_CMD(c, l, pname, v, true);
+  if (params) light_command(c, l, pname, vector_of(pname, params));
 }
 
-#define SL_LIGHT_MODEL_CMD(c, pname, v, vector)                                               \
-  SL_RECORD(Op::kLightModel, W(pname), W(vector ? 1u : 0u), W(v[0]), W(v[1]), W(v[2]), W(v[3])); \
-  light_model(c, pname, v, vector)
-
-void glLightModelf(Context& c, GLenum pname, GLfloat param) {
-  const float v[4] = {param, 0, 0, 0};
-  SL_LIGHT_MODEL_CMD(c, pname, v, false);
-}
+void glLightModelf(Context& c, GLenum pname, GLfloat param) { light_model_command(c, pname, scalar(param)); }
 void glLightModeli(Context& c, GLenum pname, GLint param) {
-  const float v[4] = {static_cast<float>(param), 0, 0, 0};
-  SL_LIGHT_MODEL_CMD(c, pname, v, false);
+  light_model_command(c, pname, scalar(static_cast<float>(param)));
 }
 void glLightModelfv(Context& c, GLenum pname, const GLfloat* params) {
-  if (!params) return;
-  float v[4] = {0, 0, 0, 0};
-  copy_floats(pname, params, v);
-  SL_LIGHT_MODEL_CMD(c, pname, v, true);
+  if (params) light_model_command(c, pname, vector_of(pname, params));
 }
 void glLightModeliv(Context& c, GLenum pname, const GLint* params) {
-  if (!params) return;
-  float v[4] = {0, 0, 0, 0};
-  to_floats(pname, params, v);
-  SL_LIGHT_MODEL_CMD(c, pname, v, true);
+  if (params) light_model_command(c, pname, vector_of(pname, params));
 }
-
-#define SL_MATERIAL_CMD(c, face, pname, v, vector)                                                    \
-  SL_RECORD(Op::kMaterial, W(face), W(pname), W(vector ? 1u : 0u), W(v[0]), W(v[1]), W(v[2]), W(v[3])); \
-  material(c, face, pname, v, vector)
 
 void glMaterialf(Context& c, GLenum face, GLenum pname, GLfloat param) {
-  const float v[4] = {param, 0, 0, 0};
-  SL_MATERIAL_CMD(c, face, pname, v, false);
+  material_command(c, face, pname, scalar(param));
 }
 void glMateriali(Context& c, GLenum face, GLenum pname, GLint param) {
-  const float v[4] = {static_cast<float>(param), 0, 0, 0};
-  SL_MATERIAL_CMD(c, face, pname, v, false);
+  material_command(c, face, pname, scalar(static_cast<float>(param)));
 }
 void glMaterialfv(Context& c, GLenum face, GLenum pname, const GLfloat* params) {
-  if (!params) return;
-  float v[4] = {0, 0, 0, 0};
-  copy_floats(pname, params, v);
-  SL_MATERIAL_CMD(c, face, pname, v, true);
+  if (params) material_command(c, face, pname, vector_of(pname, params));
 }
 void glMaterialiv(Context& c, GLenum face, GLenum pname, const GLint* params) {
-  if (!params) return;
-  float v[4] = {0, 0, 0, 0};
-  to_floats(pname, params, v);
-  SL_MATERIAL_CMD(c, face, pname, v, true);
+  if (params) material_command(c, face, pname, vector_of(pname, params));
 }
 
 void glColorMaterial(Context& c, GLenum face, GLenum mode) {
