@@ -76,11 +76,13 @@ using softlight::gl::nothing;
 #define SL_EXPORT __attribute__((visibility("default")))
 #define SL_CALL_WITH_CONTEXT(...) (*c __VA_OPT__(, ) __VA_ARGS__)
 
-#define SL_GL(ret, name, params, args)                                       \
-  extern "C" SL_EXPORT ret GLAPIENTRY name params {                              \
+// An entry point that needs a current context; `outside_begin_end`: one that section
+// 2.6.3 does not allow between glBegin and glEnd (GL_INVALID_OPERATION there).
+#define SL_CONTEXT_ENTRY(ret, name, params, args, outside_begin_end)        \
+  extern "C" SL_EXPORT ret GLAPIENTRY name params {                          \
     Context* c = softlight::gl::t_current;                                   \
     if (!c) return nothing<ret>();                                           \
-    if (c->in_begin_end) {                                                   \
+    if (outside_begin_end && c->in_begin_end) {                              \
       c->set_error(GL_INVALID_OPERATION);                                    \
       return nothing<ret>();                                                 \
     }                                                                        \
@@ -91,17 +93,8 @@ using softlight::gl::nothing;
       return nothing<ret>();                                                 \
     }                                                                        \
   }
-#define SL_GL_BE(ret, name, params, args)                                    \
-  extern "C" SL_EXPORT ret GLAPIENTRY name params {                              \
-    Context* c = softlight::gl::t_current;                                   \
-    if (!c) return nothing<ret>();                                           \
-    try {                                                                    \
-      return softlight::gl::api::name SL_CALL_WITH_CONTEXT args;             \
-    } catch (...) {                                                          \
-      softlight::gl::report_exception(c, #name);                             \
-      return nothing<ret>();                                                 \
-    }                                                                        \
-  }
+#define SL_GL(ret, name, params, args) SL_CONTEXT_ENTRY(ret, name, params, args, true)
+#define SL_GL_BE(ret, name, params, args) SL_CONTEXT_ENTRY(ret, name, params, args, false)
 #define SL_FREE(ret, name, params, args)                                     \
   extern "C" SL_EXPORT ret GLAPIENTRY name params {                              \
     try {                                                                    \
@@ -113,6 +106,7 @@ using softlight::gl::nothing;
   }
 #include "gl/entry_points.def"
 #undef SL_GL
+#undef SL_CONTEXT_ENTRY
 #undef SL_GL_BE
 #undef SL_FREE
 

@@ -278,6 +278,15 @@ void gluCylinder(GLUquadric* q, GLdouble base, GLdouble top, GLdouble height, GL
     ::glEnd();
   };
 
+  // The vertices of slice i along the length, bottom to top (points and lines).
+  auto lengthwise = [&](int i) {
+    for (int j = 0; j <= stacks; ++j) {
+      const float r = radius_at(j);
+      if (tex) texcoord(1 - static_cast<float>(i) / slices, static_cast<float>(j) / stacks);
+      vertex(r * sin1[i], r * cos1[i], z_at(j));
+    }
+  };
+
   switch (q->draw_style) {
     case GLU_FILL:
       for (int j = 0; j < stacks; ++j) {
@@ -308,11 +317,7 @@ void gluCylinder(GLUquadric* q, GLdouble base, GLdouble top, GLdouble height, GL
       ::glBegin(GL_POINTS);
       for (int i = 0; i < slices; ++i) {
         if (smooth || flat) normal(sin2[i], cos2[i], z_normal);
-        for (int j = 0; j <= stacks; ++j) {
-          const float r = radius_at(j);
-          if (tex) texcoord(1 - static_cast<float>(i) / slices, static_cast<float>(j) / stacks);
-          vertex(r * sin1[i], r * cos1[i], z_at(j));
-        }
+        lengthwise(i);
       }
       ::glEnd();
       break;
@@ -324,11 +329,7 @@ void gluCylinder(GLUquadric* q, GLdouble base, GLdouble top, GLdouble height, GL
       for (int i = 0; i < slices; ++i) {
         if (smooth || flat) normal(sin2[i], cos2[i], 0.0f);
         ::glBegin(GL_LINE_STRIP);
-        for (int j = 0; j <= stacks; ++j) {
-          const float r = radius_at(j);
-          if (tex) texcoord(1 - static_cast<float>(i) / slices, static_cast<float>(j) / stacks);
-          vertex(r * sin1[i], r * cos1[i], z_at(j));
-        }
+        lengthwise(i);
         ::glEnd();
       }
       break;
