@@ -331,6 +331,18 @@ struct Context {
 
   // ---- vertex arrays (table 6.6)
   ArrayState vertex_array, normal_array, color_array, texcoord_array;
+  // The client array a GL name stands for (GL_VERTEX_ARRAY, GL_NORMAL_ARRAY,
+  // GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY); null for any other name.
+  ArrayState* client_array(GLenum array) {
+    switch (array) {
+      case GL_VERTEX_ARRAY: return &vertex_array;
+      case GL_NORMAL_ARRAY: return &normal_array;
+      case GL_COLOR_ARRAY: return &color_array;
+      case GL_TEXTURE_COORD_ARRAY: return &texcoord_array;
+      default: return nullptr;
+    }
+  }
+  const ArrayState* client_array(GLenum array) const { return const_cast<Context*>(this)->client_array(array); }
 
   // ---- glBegin / glEnd
   bool in_begin_end = false;

@@ -49,21 +49,11 @@ GLint to_int(Kind kind, double v) {
   return static_cast<GLint>(v);
 }
 
-const ArrayState* array_of(const Context& c, GLenum cap) {
-  switch (cap) {
-    case GL_VERTEX_ARRAY: return &c.vertex_array;
-    case GL_NORMAL_ARRAY: return &c.normal_array;
-    case GL_COLOR_ARRAY: return &c.color_array;
-    case GL_TEXTURE_COORD_ARRAY: return &c.texcoord_array;
-    default: return nullptr;
-  }
-}
-
 // The enable state of `cap`, or false with *known = false for an unknown cap.
 bool enabled(const Context& c, GLenum cap, bool* known) {
   *known = true;
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return c.lights[cap - GL_LIGHT0].enabled;
-  if (const ArrayState* a = array_of(c, cap)) return a->enabled;
+  if (const ArrayState* a = c.client_array(cap)) return a->enabled;
   switch (cap) {
     case GL_LIGHTING: return c.lighting;
     case GL_NORMALIZE: return c.normalize;

@@ -663,25 +663,13 @@ SL_TEXCOORD_FORMS(f, GLfloat)
 SL_TEXCOORD_FORMS(d, GLdouble)
 
 // ---- vertex arrays
-namespace {
-ArrayState* client_array(Context& c, GLenum array) {
-  switch (array) {
-    case GL_VERTEX_ARRAY: return &c.vertex_array;
-    case GL_NORMAL_ARRAY: return &c.normal_array;
-    case GL_COLOR_ARRAY: return &c.color_array;
-    case GL_TEXTURE_COORD_ARRAY: return &c.texcoord_array;
-    default: return nullptr;
-  }
-}
-}  // namespace
-
 void glEnableClientState(Context& c, GLenum array) {
-  ArrayState* a = client_array(c, array);
+  ArrayState* a = c.client_array(array);
   if (!a) return c.set_error(GL_INVALID_ENUM);
   a->enabled = true;
 }
 void glDisableClientState(Context& c, GLenum array) {
-  ArrayState* a = client_array(c, array);
+  ArrayState* a = c.client_array(array);
   if (!a) return c.set_error(GL_INVALID_ENUM);
   a->enabled = false;
 }
