@@ -14,16 +14,17 @@
 namespace softlight::gl {
 
 enum class Op : std::uint16_t {
-  kBegin, kEnd, kVertex, kNormal, kColor, kTexCoord, kMaterial, kCallList, kCallLists, kRetained,
-  // Everything from here on is an error between glBegin and glEnd (section 2.6.3).
-  kEnable, kDisable, kLight, kLightModel, kColorMaterial, kShadeModel, kHint,
+  kBegin, kEnd, kVertex, kNormal, kColor, kTexCoord, kMaterial, kCallList, kCallLists,
+  // Everything from here on is an error between glBegin and glEnd (section 2.6.3),
+  // replayed from a list or not. kRetained is a compiled glDrawArrays/glDrawElements.
+  kRetained, kEnable, kDisable, kLight, kLightModel, kColorMaterial, kShadeModel, kHint,
   kMatrixMode, kLoadIdentity, kLoadMatrix, kMultMatrix, kPushMatrix, kPopMatrix,
   kTranslate, kRotate, kScale, kFrustum, kOrtho, kViewport, kDepthRange,
   kClearColor, kClearDepth, kClear, kDepthFunc, kDepthMask, kCullFace, kFrontFace,
   kPolygonMode, kPolygonOffset, kScissor, kPointSize, kLineWidth, kListBase,
   kBindTexture, kTexImage2D, kTexSubImage2D, kTexParameter, kTexEnv,
 };
-constexpr bool allowed_in_begin_end(Op op) { return op <= Op::kRetained; }
+constexpr bool allowed_in_begin_end(Op op) { return op < Op::kRetained; }
 
 // One word of a recorded command.
 struct Word {

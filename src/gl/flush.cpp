@@ -51,11 +51,7 @@ ColorTarget Context::color_target() const {
 void Context::flush() {
   if (!has_pending()) return;
   if (!buffer || width < 1 || height < 1) {
-    draws.clear();
-    retained_vertices = 0;
-    frame_states.clear();
-    snapshot_serial = 0;
-    pending_clear_color = pending_clear_depth = false;
+    discard_issued();
     return;
   }
   Frame frame;
@@ -123,10 +119,15 @@ void Context::flush() {
 }
 
 void Context::discard_issued() {
-  positions.clear();
-  normals.clear();
-  colors.clear();
-  texcoords.clear();
+  // A primitive still open (OSMesa calls, which may come between glBegin and glEnd,
+  // flush) keeps its vertices, moved to the front, so glEnd assembles all it was given.
+  const std::size_t open_from = in_begin_end ? begin_first : positions.size();
+  auto keep_open = [open_from](auto& v) { v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(open_from)); };
+  keep_open(positions);
+  keep_open(normals);
+  keep_open(colors);
+  keep_open(texcoords);
+  begin_first = 0;
   indices.clear();
   draws.clear();
   retained_vertices = 0;

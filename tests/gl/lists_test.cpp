@@ -323,3 +323,71 @@ TEST(GlLists, ListsAreSharedWithTheShareContext) {
 
 }  // namespace
 }  // namespace softlight::test
+
+namespace softlight::test {
+namespace {
+
+// A white triangle over the lower-left half of the buffer, given in three calls, with
+// `between` run after its second vertex.
+template <class Between>
+std::vector<std::uint8_t> triangle_with(Between between) {
+  GlContext g(16, 16);
+  g.pixel_projection();
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBegin(GL_TRIANGLES);
+  glVertex2f(0, 0);
+  glVertex2f(16, 0);
+  between(g);
+  glVertex2f(0, 16);
+  glEnd();
+  glFinish();
+  EXPECT_EQ(glGetError(), GL_NO_ERROR);
+  return g.buffer;
+}
+
+// OSMesa calls are not GL commands: a program may make them between glBegin and glEnd,
+// and the ones that flush (reading the buffer, making the context current again) keep
+// the open primitive's vertices.
+TEST(GlBeginEnd, FlushingOsmesaCallsKeepTheOpenPrimitive) {
+  const auto plain = triangle_with([](GlContext&) {});
+  ASSERT_EQ(plain[0], 255);  // the triangle is there at all
+  const auto read = triangle_with([](GlContext&) {
+    GLint w, h, format;
+    void* buffer;
+    OSMesaGetColorBuffer(OSMesaGetCurrentContext(), &w, &h, &format, &buffer);
+  });
+  EXPECT_EQ(read, plain);
+  const auto rebound = triangle_with([](GlContext& g) { g.make_current(); });
+  EXPECT_EQ(rebound, plain);
+}
+
+// glDrawArrays is not allowed between glBegin and glEnd (section 2.6.3); compiled into
+// a list, it is still an error when the list runs there, and leaves the open primitive
+// as it was.
+TEST(GlBeginEnd, CompiledDrawArraysInsideBeginEndIsAnError) {
+  const auto plain = triangle_with([](GlContext&) {});
+  GlContext g(16, 16);
+  g.pixel_projection();
+  static const GLfloat kPoints[] = {4, 4, 8, 4, 4, 8};
+  const GLuint list = glGenLists(1);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(2, GL_FLOAT, 0, kPoints);
+  glNewList(list, GL_COMPILE);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glEndList();
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBegin(GL_TRIANGLES);
+  glVertex2f(0, 0);
+  glVertex2f(16, 0);
+  glCallList(list);
+  glVertex2f(0, 16);
+  glEnd();
+  EXPECT_EQ(glGetError(), GL_INVALID_OPERATION);
+  glFinish();
+  EXPECT_EQ(glGetError(), GL_NO_ERROR);
+  EXPECT_EQ(g.buffer, plain);
+}
+
+}  // namespace
+}  // namespace softlight::test
