@@ -1,5 +1,6 @@
 #include "lighting/lighting.hpp"
 
+#include "core/cpu.hpp"
 #include "lighting/fast_pow.hpp"
 #include "lighting/kernels.hpp"
 #include "softlight/error.hpp"
@@ -10,21 +11,19 @@ namespace {
 using ShadeFn = void (*)(const LightingModel&, const Material&, ColorMaterial, const ShadePoints&,
                          const ShadeTerms&);
 
-ShadeFn pick_kernel() {
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl"))
-    return avx512::shade;
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return avx2::shade;
+ShadeFn kernel_for(Isa isa) {
+  switch (isa) {
+    case Isa::kAvx512: return avx512::shade;
+    case Isa::kAvx2: return avx2::shade;
+    case Isa::kGeneric: break;
+  }
   return generic::shade;
 }
-
-const ShadeFn kShade = pick_kernel();
 }  // namespace
 
 void shade(const LightingModel& model, const Material& material, ColorMaterial color_material,
            const ShadePoints& points, const ShadeTerms& terms) {
-  kShade(model, material, color_material, points, terms);
+  kernel_for(selected_isa())(model, material, color_material, points, terms);
 }
 
 PointTerms shade_point(const LightingModel& model, const Material& material, Vec3 p, Vec3 n,

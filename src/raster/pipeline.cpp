@@ -8,6 +8,7 @@
 #include <deque>
 #include <string>
 
+#include "core/cpu.hpp"
 #include "core/thread_pool.hpp"
 #include "raster/pipeline_internal.hpp"
 #include "raster/shadow.hpp"
@@ -650,6 +651,7 @@ struct Pipeline::Impl {
 
   std::vector<TileState> tile_states;
   std::vector<ChunkView> chunk_views;
+  TileFn tile_kernel = generic::run_tile;  // the selected instruction set's, set per frame
 
   void render(const Frame& frame, const ColorTarget& color, float* depth);
   void make_batches(std::size_t budget);
@@ -669,16 +671,14 @@ void Pipeline::render(const Frame& frame, const ColorTarget& color, float* depth
 
 namespace {
 
-TileFn pick_tile_kernel() {
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl"))
-    return avx512::run_tile;
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return avx2::run_tile;
+TileFn tile_kernel_for(Isa isa) {
+  switch (isa) {
+    case Isa::kAvx512: return avx512::run_tile;
+    case Isa::kAvx2: return avx2::run_tile;
+    case Isa::kGeneric: break;
+  }
   return generic::run_tile;
 }
-
-const TileFn kRunTile = pick_tile_kernel();
 
 TileState tile_state_of(const DrawState& s) {
   TileState t;
@@ -715,6 +715,9 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   if (target.width < 1 || target.height < 1 || target.width > kMaxImageSide || target.height > kMaxImageSide)
     throw LimitError("render target size is outside 1.." + std::to_string(kMaxImageSide));
   check_tile_size(frame.tile_size);
+  // Decided here, before any worker runs, so that a refused SOFTLIGHT_ISA is reported
+  // once and every kernel of the frame runs the same set.
+  tile_kernel = tile_kernel_for(selected_isa());
   const int threads = pool.size();
   while (static_cast<int>(shade_scratch.size()) < threads)
     shade_scratch.push_back(std::make_unique<ShadeScratch>());
@@ -1027,7 +1030,7 @@ void Pipeline::Impl::run_batch(const Frame& frame, const SetupContext& ctx, cons
   std::atomic<int> tiles_done{0};
   const int in_batch = static_cast<int>(run_tiles.size());
   pool.parallel_for(in_batch, [&](int i, int worker) {
-    kRunTile(job, run_tiles[i], *tile_scratch[worker]);
+    tile_kernel(job, run_tiles[i], *tile_scratch[worker]);
     progress(tiles_done.fetch_add(1, std::memory_order_relaxed) + 1, in_batch);
   });
   if (in_batch == 0) progress(0, 0);

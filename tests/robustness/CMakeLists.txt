@@ -1,13 +1,14 @@
 # Robustness tests (docs/robustness.md).
 #   robustness_cli_test      the softlight command: hostile corpus, limits, signals,
-#                            determinism of every demo scene
+#                            determinism of every demo scene, and every instruction set
+#                            (SOFTLIGHT_ISA) giving the same images
 #   robustness_api_test      geometry that breaks rasterizers through render(), exact
 #                            coverage against the fixed-point edge functions, limits
 #   robustness_gl_test       the same geometry through the GL API, viewport borders,
 #                            display-list memory, read-back offsets
 #   robustness_threads_test  concurrent render() calls and GL contexts (also run under
 #                            ThreadSanitizer: label threads)
-softlight_test(robustness_cli_test unit cli_robustness_test.cpp)
+softlight_test(robustness_cli_test unit cli_robustness_test.cpp isa_agreement_test.cpp)
 target_compile_definitions(robustness_cli_test PRIVATE SOFTLIGHT_CLI="$<TARGET_FILE:softlight_cli>")
 add_dependencies(robustness_cli_test softlight_cli)
 
