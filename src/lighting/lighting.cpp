@@ -28,33 +28,16 @@ void shade(const LightingModel& model, const Material& material, ColorMaterial c
 
 PointTerms shade_point(const LightingModel& model, const Material& material, Vec3 p, Vec3 n,
                        ColorMaterial color_material, Vec4 color) {
-  float px = p.x, py = p.y, pz = p.z, nx = n.x, ny = n.y, nz = n.z;
-  float cr = color.x, cg = color.y, cb = color.z, ca = color.w;
-  ShadePoints pts;
-  pts.px = &px;
-  pts.py = &py;
-  pts.pz = &pz;
-  pts.nx = &nx;
-  pts.ny = &ny;
-  pts.nz = &nz;
-  pts.color[0] = &cr;
-  pts.color[1] = &cg;
-  pts.color[2] = &cb;
-  pts.color[3] = &ca;
-  pts.count = 1;
+  struct OnePoint {
+    float px[1], py[1], pz[1], nx[1], ny[1], nz[1], col[4][1];
+    float amb[3][1], dif[3][1], spe[3][1], alpha[1];
+  } one{{p.x}, {p.y}, {p.z}, {n.x}, {n.y}, {n.z}, {{color.x}, {color.y}, {color.z}, {color.w}}, {}, {}, {}, {}};
+  shade(model, material, color_material, points_of(one, 1), terms_of(one));
   PointTerms r;
-  ShadeTerms t;
-  t.ambient[0] = &r.ambient.x;
-  t.ambient[1] = &r.ambient.y;
-  t.ambient[2] = &r.ambient.z;
-  t.diffuse[0] = &r.diffuse.x;
-  t.diffuse[1] = &r.diffuse.y;
-  t.diffuse[2] = &r.diffuse.z;
-  t.specular[0] = &r.specular.x;
-  t.specular[1] = &r.specular.y;
-  t.specular[2] = &r.specular.z;
-  t.alpha = &r.alpha;
-  shade(model, material, color_material, pts, t);
+  r.ambient = {one.amb[0][0], one.amb[1][0], one.amb[2][0]};
+  r.diffuse = {one.dif[0][0], one.dif[1][0], one.dif[2][0]};
+  r.specular = {one.spe[0][0], one.spe[1][0], one.spe[2][0]};
+  r.alpha = one.alpha[0];
   return r;
 }
 
@@ -117,27 +100,16 @@ namespace softlight {
 void ShaderInput::standard_terms(float* const ambient[3], float* const diffuse[3], float* const specular[3],
                                  float* alpha) const {
   if (!model || !material) return;
-  ShadePoints p;
-  p.px = px;
-  p.py = py;
-  p.pz = pz;
-  p.nx = nx;
-  p.ny = ny;
-  p.nz = nz;
-  p.count = count;
-  ShadeTerms t;
-  for (int c = 0; c < 3; ++c) {
-    t.ambient[c] = ambient[c];
-    t.diffuse[c] = diffuse[c];
-    t.specular[c] = specular[c];
-  }
   std::vector<float> scratch;
   if (!alpha) {
     scratch.resize(static_cast<std::size_t>(count));
     alpha = scratch.data();
   }
-  t.alpha = alpha;
-  shade(*model, *material, ColorMaterial::kNone, p, t);
+  const ShadeTerms t{{ambient[0], ambient[1], ambient[2]},
+                     {diffuse[0], diffuse[1], diffuse[2]},
+                     {specular[0], specular[1], specular[2]},
+                     alpha};
+  shade(*model, *material, ColorMaterial::kNone, points_of(*this, count), t);
 }
 
 void shade_or_hook(const SurfaceShader* shader, const LightingModel& model, const Material& material,

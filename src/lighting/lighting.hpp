@@ -59,6 +59,37 @@ struct ShadeTerms {
 void shade(const LightingModel& model, const Material& material, ColorMaterial color_material,
            const ShadePoints& points, const ShadeTerms& terms);
 
+// ShadePoints and ShadeTerms over a structure of arrays that names its columns px, py,
+// pz, nx, ny, nz, col[4] (colours, optional) and amb[3], dif[3], spe[3], alpha. Static
+// (a copy per translation unit) because the per-instruction-set kernels use them too:
+// see src/raster/pipeline_internal.hpp.
+template <class Soa>
+[[gnu::always_inline]] static inline ShadePoints points_of(const Soa& s, int count) {
+  ShadePoints p;
+  p.px = s.px;
+  p.py = s.py;
+  p.pz = s.pz;
+  p.nx = s.nx;
+  p.ny = s.ny;
+  p.nz = s.nz;
+  if constexpr (requires { s.col[0]; })
+    for (int c = 0; c < 4; ++c) p.color[c] = s.col[c];
+  p.count = count;
+  return p;
+}
+
+template <class Soa>
+[[gnu::always_inline]] static inline ShadeTerms terms_of(Soa& s) {
+  ShadeTerms t;
+  for (int c = 0; c < 3; ++c) {
+    t.ambient[c] = s.amb[c];
+    t.diffuse[c] = s.dif[c];
+    t.specular[c] = s.spe[c];
+  }
+  t.alpha = s.alpha;
+  return t;
+}
+
 // shade(), or the custom shader when there is one: its colour becomes the ambient term
 // (diffuse and specular 0), so clamping and interpolation treat it as the equation's.
 void shade_or_hook(const SurfaceShader* shader, const LightingModel& model, const Material& material,

@@ -29,59 +29,13 @@ VertexOut lerp(const VertexOut& a, const VertexOut& b, float t) {
   return r;
 }
 
-inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
-
-ShadePoints points_of(const ShadeScratch& k, int count) {
-  ShadePoints p;
-  p.px = k.px;
-  p.py = k.py;
-  p.pz = k.pz;
-  p.nx = k.nx;
-  p.ny = k.ny;
-  p.nz = k.nz;
-  for (int c = 0; c < 4; ++c) p.color[c] = k.col[c];
-  p.count = count;
-  return p;
-}
-
-ShadeTerms terms_of(ShadeScratch& k) {
-  ShadeTerms t;
-  for (int c = 0; c < 3; ++c) {
-    t.ambient[c] = k.amb[c];
-    t.diffuse[c] = k.dif[c];
-    t.specular[c] = k.spe[c];
-  }
-  t.alpha = k.alpha;
-  return t;
-}
-
-// Per-vertex (and per-face) colours, clamped as GL clamps lit vertex colours before
-// interpolation; with separate specular the secondary colour is kept apart. Debug
-// outputs keep one term, alpha 1.
+// Per-vertex (and per-face) colours, each clamped, as GL clamps lit vertex colours
+// before interpolation.
 void vertex_colors(const ShadeScratch& k, int i, bool separate_specular, RenderOutput output, float* primary,
                    float* secondary) {
-  const float(*term)[ShadeScratch::kCapacity] =
-      output == RenderOutput::kAmbient ? k.amb : (output == RenderOutput::kDiffuse ? k.dif : k.spe);
-  if (output == RenderOutput::kAmbient || output == RenderOutput::kDiffuse ||
-      output == RenderOutput::kSpecular) {
-    for (int c = 0; c < 3; ++c) {
-      primary[c] = clamp01(term[c][i]);
-      secondary[c] = 0.0f;
-    }
-    primary[3] = 1.0f;
-    return;
-  }
-  for (int c = 0; c < 3; ++c) {
-    float p = k.amb[c][i] + k.dif[c][i];
-    if (separate_specular) {
-      primary[c] = clamp01(p);
-      secondary[c] = clamp01(k.spe[c][i]);
-    } else {
-      primary[c] = clamp01(p + k.spe[c][i]);
-      secondary[c] = 0.0f;
-    }
-  }
-  primary[3] = clamp01(k.alpha[i]);
+  const PointColors p = point_colors(k, i, separate_specular, output);
+  for (int c = 0; c < 4; ++c) primary[c] = clamp01(p.primary[c]);
+  for (int c = 0; c < 3; ++c) secondary[c] = clamp01(p.secondary[c]);
 }
 
 int vertices_per(Primitive p) { return p == Primitive::kTriangles ? 3 : (p == Primitive::kLines ? 2 : 1); }

@@ -144,6 +144,48 @@ struct ShadeScratch {
   std::vector<const float*> visibility_of;
 };
 
+// A colour channel clamped to [0, 1]; NaN becomes 0.
+[[gnu::always_inline]] static inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
+// The colours the terms of point i of a shaded group make (GL 2.1 sections 2.14.1 and
+// 3.9): the primary colour is ambient + diffuse, plus specular unless separate specular
+// keeps that apart as the secondary colour; alpha is the terms' alpha. A debug output
+// (RenderOutput kAmbient, kDiffuse, kSpecular) is its one term as the primary colour,
+// alpha 1, no secondary. Unclamped: GL clamps where the colours are used, a vertex or a
+// face each colour before interpolation, a pixel as pixel_channel does.
+struct PointColors {
+  float primary[4];
+  float secondary[3];
+};
+
+[[gnu::always_inline]] static inline PointColors point_colors(const ShadeScratch& k, int i, bool separate_specular,
+                                                              RenderOutput output) {
+  PointColors p;
+  if (output == RenderOutput::kAmbient || output == RenderOutput::kDiffuse || output == RenderOutput::kSpecular) {
+    const float(*term)[ShadeScratch::kCapacity] =
+        output == RenderOutput::kAmbient ? k.amb : (output == RenderOutput::kDiffuse ? k.dif : k.spe);
+    for (int c = 0; c < 3; ++c) {
+      p.primary[c] = term[c][i];
+      p.secondary[c] = 0.0f;
+    }
+    p.primary[3] = 1.0f;
+    return p;
+  }
+  for (int c = 0; c < 3; ++c) {
+    const float lit = k.amb[c][i] + k.dif[c][i];
+    p.primary[c] = separate_specular ? lit : lit + k.spe[c][i];
+    p.secondary[c] = separate_specular ? k.spe[c][i] : 0.0f;
+  }
+  p.primary[3] = k.alpha[i];
+  return p;
+}
+
+// A pixel's colour channel: the primary colour clamped (a textured pixel is textured
+// there, texture_fragments), the secondary added, the sum clamped.
+[[gnu::always_inline]] static inline float pixel_channel(float primary, float secondary) {
+  return clamp01(clamp01(primary) + secondary);
+}
+
 // Tile scratch is laid out for the largest tile: pixel (x, y) of a tile at
 // y * kTileStride + x whatever the tile size.
 constexpr int kTileStride = kMaxTileSize;

@@ -17,8 +17,6 @@ namespace softlight::raster::SOFTLIGHT_ISA {
 
 namespace {
 
-[[gnu::always_inline]] inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
-
 // Scales (x, y, z) to length `sign` (+1 or -1); a zero, infinite or NaN vector (which
 // extreme projective matrices can interpolate) becomes 0. Branch-free for the vectorizer.
 [[gnu::always_inline]] inline void unit_or_zero(float& x, float& y, float& z, float sign) {
@@ -606,27 +604,15 @@ const Layouts& layouts() {
   return l;
 }
 
-// The shaded colour of batch point i: without separate specular all terms are summed,
-// then clamped; with it the primary colour is clamped first (texturing goes there) and
-// the specular added after. Debug outputs take one term instead, alpha 1.
+// The shaded colours of a group's points into their pixels (point_colors,
+// pixel_channel).
 void combine(const ShadeScratch& k, int n, bool separate_specular, RenderOutput output,
              const std::uint16_t* pixel, float (*color)[4]) {
-  const float(*term)[ShadeScratch::kCapacity] =
-      output == RenderOutput::kAmbient ? k.amb : (output == RenderOutput::kDiffuse ? k.dif : k.spe);
-  const bool single = output == RenderOutput::kAmbient || output == RenderOutput::kDiffuse ||
-                      output == RenderOutput::kSpecular;
   for (int i = 0; i < n; ++i) {
+    const PointColors p = point_colors(k, i, separate_specular, output);
     float* rgba = color[pixel[i]];
-    if (single) {
-      for (int c = 0; c < 3; ++c) rgba[c] = clamp01(term[c][i]);
-      rgba[3] = 1.0f;
-      continue;
-    }
-    for (int c = 0; c < 3; ++c) {
-      const float primary = k.amb[c][i] + k.dif[c][i];
-      rgba[c] = separate_specular ? clamp01(clamp01(primary) + k.spe[c][i]) : clamp01(primary + k.spe[c][i]);
-    }
-    rgba[3] = clamp01(k.alpha[i]);
+    for (int c = 0; c < 3; ++c) rgba[c] = pixel_channel(p.primary[c], p.secondary[c]);
+    rgba[3] = clamp01(p.primary[3]);
   }
 }
 
@@ -766,35 +752,21 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
   auto flush = [&] {
     if (batch == 0) return;
     const TileState& s = job.states[batch_state];
-    ShadePoints pts;
-    pts.px = k.px;
-    pts.py = k.py;
-    pts.pz = k.pz;
-    pts.nx = k.nx;
-    pts.ny = k.ny;
-    pts.nz = k.nz;
-    for (int c = 0; c < 4; ++c) pts.color[c] = k.col[c];
-    pts.count = batch;
-    ShadeTerms terms;
-    for (int c = 0; c < 3; ++c) {
-      terms.ambient[c] = k.amb[c];
-      terms.diffuse[c] = k.dif[c];
-      terms.specular[c] = k.spe[c];
-    }
-    terms.alpha = k.alpha;
+    ShadePoints pts = points_of(k, batch);
     const Material& material = batch_back ? s.back : s.front;
     const ColorMaterial cm = batch_back ? s.color_material_back : s.color_material_front;
     if (s.shadows) pts.visibility = shadow_factors(*s.shadows, k, batch);
-    shade_or_hook(s.shader, *s.lighting, material, cm, pts, terms);
+    shade_or_hook(s.shader, *s.lighting, material, cm, pts, terms_of(k));
     if (job.ambient_occlusion && !s.shader) occlude_ambient(job, x0, y0, material, cm, batch, ts.batch_pixel, k);
     if (s.textures && job.output == RenderOutput::kColor) {
       // Primary colour into amb (and alpha), the colour added after texturing into spe.
-      for (int c = 0; c < 3; ++c)
-        for (int i = 0; i < batch; ++i) {
-          const float primary = k.amb[c][i] + k.dif[c][i];
-          k.amb[c][i] = s.separate_specular ? primary : primary + k.spe[c][i];
-          k.spe[c][i] = s.separate_specular ? k.spe[c][i] : 0.0f;
+      for (int i = 0; i < batch; ++i) {
+        const PointColors p = point_colors(k, i, s.separate_specular, job.output);
+        for (int c = 0; c < 3; ++c) {
+          k.amb[c][i] = p.primary[c];
+          k.spe[c][i] = p.secondary[c];
         }
+      }
       float* prim[4] = {k.amb[0], k.amb[1], k.amb[2], k.alpha};
       float* spec[3] = {k.spe[0], k.spe[1], k.spe[2]};
       texture_fragments(*s.textures, material.emission, batch, prim, spec, k.u, k.v, k.dudx, k.dvdx, k.dudy,
