@@ -996,9 +996,8 @@ void Pipeline::Impl::encode_float_target(const ColorTarget& t) {
   pool.parallel_for(t.height, [&](int y, int) {
     float* p = reinterpret_cast<float*>(t.data + y * t.row_stride);
     for (int x = 0; x < t.width; ++x) {
-      for (int k = 0; k < 3; ++k) p[4 * x + k] = srgb_encode(p[4 * x + k]);
-      if (t.clamp)
-        for (int k = 0; k < 4; ++k) p[4 * x + k] = clamp01(p[4 * x + k]);
+      gamma_encode(t.gamma, p + 4 * x);
+      store_pixel<TargetFormat::kRgba32f>(p + 4 * x, t.clamp, reinterpret_cast<std::uint8_t*>(p + 4 * x));
     }
   });
 }

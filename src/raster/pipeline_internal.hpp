@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 #include "lighting/lighting.hpp"
 #include "raster/frame.hpp"
@@ -146,6 +147,67 @@ struct ShadeScratch {
 
 // A colour channel clamped to [0, 1]; NaN becomes 0.
 [[gnu::always_inline]] static inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
+// Where a target format keeps a pixel: bpp bytes; channel k of an 8-bit format in byte
+// order[k] (order[3] < 0: no alpha); the float format as four floats, RGBA.
+struct PixelLayout {
+  int bpp;
+  int order[4];
+};
+
+static constexpr PixelLayout layout_of(TargetFormat f) {
+  switch (f) {
+    case TargetFormat::kRgba8: return {4, {0, 1, 2, 3}};
+    case TargetFormat::kBgra8: return {4, {2, 1, 0, 3}};
+    case TargetFormat::kArgb8: return {4, {1, 2, 3, 0}};
+    case TargetFormat::kRgb8: return {3, {0, 1, 2, -1}};
+    case TargetFormat::kBgr8: return {3, {2, 1, 0, -1}};
+    case TargetFormat::kRgba32f: break;
+  }
+  return {16, {0, 1, 2, 3}};
+}
+
+// fn(std::integral_constant<TargetFormat, f>{}): code for a target format chosen once
+// (per row or tile), not per pixel.
+template <class Fn>
+[[gnu::always_inline]] static inline void for_format(TargetFormat f, Fn&& fn) {
+  switch (f) {
+    case TargetFormat::kRgba8: return fn(std::integral_constant<TargetFormat, TargetFormat::kRgba8>{});
+    case TargetFormat::kBgra8: return fn(std::integral_constant<TargetFormat, TargetFormat::kBgra8>{});
+    case TargetFormat::kArgb8: return fn(std::integral_constant<TargetFormat, TargetFormat::kArgb8>{});
+    case TargetFormat::kRgb8: return fn(std::integral_constant<TargetFormat, TargetFormat::kRgb8>{});
+    case TargetFormat::kBgr8: return fn(std::integral_constant<TargetFormat, TargetFormat::kBgr8>{});
+    case TargetFormat::kRgba32f: return fn(std::integral_constant<TargetFormat, TargetFormat::kRgba32f>{});
+  }
+}
+
+// round(clamp(v) * 255), branch-free for the vectorizer (NaN maps to 0).
+[[gnu::always_inline]] static inline std::uint8_t unorm8(float v) {
+  return static_cast<std::uint8_t>(static_cast<int>(clamp01(v) * 255.0f + 0.5f));
+}
+
+// A target's encoding of a linear RGBA colour: the one rule of every path that writes a
+// target (a tile's store, the pixels a later batch wins, a float target encoded at the
+// end of its frame). Two steps, so that a tile can take the first as one pass:
+// 1. an sRGB target's RGB through the sRGB transfer function;
+[[gnu::always_inline]] static inline void gamma_encode(Gamma gamma, float* rgba) {
+  if (gamma == Gamma::kSrgb)
+    for (int k = 0; k < 3; ++k) rgba[k] = srgb_encode(rgba[k]);
+}
+
+// 2. the format's storage at p: 8-bit channels rounded (clamped first) into their bytes;
+//    floats as they are, clamped to [0, 1] when `clamp` (ColorTarget::clamp).
+template <TargetFormat kFormat>
+[[gnu::always_inline]] static inline void store_pixel(const float* rgba, bool clamp, std::uint8_t* p) {
+  if constexpr (kFormat == TargetFormat::kRgba32f) {
+    float* f = reinterpret_cast<float*>(p);
+    for (int k = 0; k < 4; ++k) f[k] = clamp ? clamp01(rgba[k]) : rgba[k];
+  } else {
+    constexpr PixelLayout layout = layout_of(kFormat);
+    for (int k = 0; k < 4; ++k)
+      if (layout.order[k] >= 0) p[layout.order[k]] = unorm8(rgba[k]);
+  }
+}
 
 // The colours the terms of point i of a shaded group make (GL 2.1 sections 2.14.1 and
 // 3.9): the primary colour is ambient + diffuse, plus specular unless separate specular

@@ -160,25 +160,6 @@ const ByteToFloat& byte_to_float() {
   return table;
 }
 
-// Where a target format keeps a pixel: bpp bytes, channel k of an 8-bit format in byte
-// order[k] (order[3] < 0: no alpha).
-struct PixelLayout {
-  int bpp;
-  int order[4];
-};
-
-PixelLayout layout_of(TargetFormat f) {
-  switch (f) {
-    case TargetFormat::kRgba8: return {4, {0, 1, 2, 3}};
-    case TargetFormat::kBgra8: return {4, {2, 1, 0, 3}};
-    case TargetFormat::kArgb8: return {4, {1, 2, 3, 0}};
-    case TargetFormat::kRgb8: return {3, {0, 1, 2, -1}};
-    case TargetFormat::kBgr8: return {3, {2, 1, 0, -1}};
-    case TargetFormat::kRgba32f: break;
-  }
-  return {16, {0, 1, 2, 3}};
-}
-
 // Row y of the tile from an 8-bit target: channel k of pixel x is byte
 // in[bpp * x + order[k]] (order[3] < 0: alpha 1), colour channels through `dec`,
 // alpha through `alpha`.
@@ -256,34 +237,23 @@ void load_depth(const TileJob& job, int x0, int y0, int w, int h, TileScratch& t
   }
 }
 
-// round(clamp(v) * 255), branch-free for the vectorizer (NaN maps to 0).
-[[gnu::always_inline]] inline std::uint8_t unorm8(float v) {
-  float c = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-  return static_cast<std::uint8_t>(static_cast<int>(c * 255.0f + 0.5f));
-}
-
-// The pixels of a tile row the tile's triangles won (TileJob::whole_tile false): each
-// encoded as store_tile's rows are.
+// The pixels of a tile row the tile's triangles won (TileJob::whole_tile false), encoded
+// as store_tile encodes whole rows.
 void store_won_pixels(const TileJob& job, const float (*c)[4], const std::uint32_t* ids, int w,
                       std::uint8_t* row, int x0, bool raw) {
   const ColorTarget& t = job.target;
-  const PixelLayout layout = layout_of(t.format);
-  for (int x = 0; x < w; ++x) {
-    if (ids[x] == kNoTriangle) continue;
-    float v[4] = {c[x][0], c[x][1], c[x][2], c[x][3]};
-    if (t.gamma == Gamma::kSrgb && !raw)
-      for (int k = 0; k < 3; ++k) v[k] = srgb_encode(v[k]);
-    std::uint8_t* p = row + layout.bpp * (x0 + x);
-    if (t.format == TargetFormat::kRgba32f) {
-      float* f = reinterpret_cast<float*>(p);
-      for (int k = 0; k < 4; ++k) f[k] = t.clamp && !raw ? clamp01(v[k]) : v[k];
-      continue;
+  for_format(t.format, [&](auto format) {
+    constexpr int bpp = layout_of(format).bpp;
+    for (int x = 0; x < w; ++x) {
+      if (ids[x] == kNoTriangle) continue;
+      float v[4] = {c[x][0], c[x][1], c[x][2], c[x][3]};
+      if (!raw) gamma_encode(t.gamma, v);
+      store_pixel<format>(v, t.clamp && !raw, row + bpp * (x0 + x));
     }
-    for (int k = 0; k < 4; ++k)
-      if (layout.order[k] >= 0) p[layout.order[k]] = unorm8(v[k]);
-  }
+  });
 }
 
+// `raw`: a float target keeps linear light, unclamped (TileJob::float_encoded_store).
 void store_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts) {
   const ColorTarget& t = job.target;
   const bool raw = t.format == TargetFormat::kRgba32f && !job.float_encoded_store;
@@ -296,61 +266,21 @@ void store_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& t
     }
     return;
   }
-  if (t.gamma == Gamma::kSrgb && !raw) {
+  if (!raw && t.gamma == Gamma::kSrgb) {
     for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
-        for (int k = 0; k < 3; ++k)
-          ts.color[y * kTileStride + x][k] = srgb_encode(ts.color[y * kTileStride + x][k]);
+      for (int x = 0; x < w; ++x) gamma_encode(t.gamma, ts.color[y * kTileStride + x]);
   }
-  for (int y = 0; y < h; ++y) {
-    std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
-    std::memcpy(job.depth + static_cast<std::size_t>(y0 + y) * t.width + x0, ts.depth + y * kTileStride,
-                sizeof(float) * static_cast<std::size_t>(w));
-    const float(*c)[4] = ts.color + y * kTileStride;
-    switch (t.format) {
-      case TargetFormat::kRgba8: {
-        std::uint8_t* __restrict p = row + 4 * x0;
-        for (int x = 0; x < w; ++x)
-          for (int k = 0; k < 4; ++k) p[4 * x + k] = unorm8(c[x][k]);
-        break;
-      }
-      case TargetFormat::kBgra8: {
-        std::uint8_t* p = row + 4 * x0;
-        for (int x = 0; x < w; ++x) {
-          p[4 * x] = unorm8(c[x][2]), p[4 * x + 1] = unorm8(c[x][1]);
-          p[4 * x + 2] = unorm8(c[x][0]), p[4 * x + 3] = unorm8(c[x][3]);
-        }
-        break;
-      }
-      case TargetFormat::kArgb8: {
-        std::uint8_t* p = row + 4 * x0;
-        for (int x = 0; x < w; ++x) {
-          p[4 * x] = unorm8(c[x][3]), p[4 * x + 1] = unorm8(c[x][0]);
-          p[4 * x + 2] = unorm8(c[x][1]), p[4 * x + 3] = unorm8(c[x][2]);
-        }
-        break;
-      }
-      case TargetFormat::kRgb8: {
-        std::uint8_t* p = row + 3 * x0;
-        for (int x = 0; x < w; ++x)
-          for (int k = 0; k < 3; ++k) p[3 * x + k] = unorm8(c[x][k]);
-        break;
-      }
-      case TargetFormat::kBgr8: {
-        std::uint8_t* p = row + 3 * x0;
-        for (int x = 0; x < w; ++x) {
-          p[3 * x] = unorm8(c[x][2]), p[3 * x + 1] = unorm8(c[x][1]), p[3 * x + 2] = unorm8(c[x][0]);
-        }
-        break;
-      }
-      case TargetFormat::kRgba32f: {
-        float* p = reinterpret_cast<float*>(row) + 4 * x0;
-        for (int x = 0; x < w; ++x)
-          for (int k = 0; k < 4; ++k) p[4 * x + k] = t.clamp && !raw ? clamp01(c[x][k]) : c[x][k];
-        break;
-      }
+  const bool clamp = t.clamp && !raw;
+  for_format(t.format, [&](auto format) {
+    constexpr int bpp = layout_of(format).bpp;
+    for (int y = 0; y < h; ++y) {
+      std::memcpy(job.depth + static_cast<std::size_t>(y0 + y) * t.width + x0, ts.depth + y * kTileStride,
+                  sizeof(float) * static_cast<std::size_t>(w));
+      const float(*c)[4] = ts.color + y * kTileStride;
+      std::uint8_t* __restrict p = t.data + (y0 + y) * t.row_stride + bpp * x0;
+      for (int x = 0; x < w; ++x) store_pixel<format>(c[x], clamp, p + bpp * x);
     }
-  }
+  });
 }
 
 // Perspective-correct interpolation as plane equations in pixel coordinates: for a
