@@ -120,12 +120,7 @@ void shade_or_hook(const SurfaceShader* shader, const LightingModel& model, cons
   }
   ShaderInput in;
   in.count = points.count;
-  in.px = points.px;
-  in.py = points.py;
-  in.pz = points.pz;
-  in.nx = points.nx;
-  in.ny = points.ny;
-  in.nz = points.nz;
+  copy_positions_and_normals(in, points);
   in.material = &material;
   in.lights = model.lights;
   in.scene_ambient = model.scene_ambient;

@@ -60,18 +60,20 @@ void shade(const LightingModel& model, const Material& material, ColorMaterial c
            const ShadePoints& points, const ShadeTerms& terms);
 
 // ShadePoints and ShadeTerms over a structure of arrays that names its columns px, py,
-// pz, nx, ny, nz, col[4] (colours, optional) and amb[3], dif[3], spe[3], alpha. Static
+// pz, nx, ny, nz, col[4] (colours, optional) and amb[3], dif[3], spe[3], alpha (and
+// copy_positions_and_normals between any two such, ShaderInput among them). Static
 // (a copy per translation unit) because the per-instruction-set kernels use them too:
 // see src/raster/pipeline_internal.hpp.
+template <class To, class From>
+[[gnu::always_inline]] static inline void copy_positions_and_normals(To& to, const From& from) {
+  to.px = from.px, to.py = from.py, to.pz = from.pz;
+  to.nx = from.nx, to.ny = from.ny, to.nz = from.nz;
+}
+
 template <class Soa>
 [[gnu::always_inline]] static inline ShadePoints points_of(const Soa& s, int count) {
   ShadePoints p;
-  p.px = s.px;
-  p.py = s.py;
-  p.pz = s.pz;
-  p.nx = s.nx;
-  p.ny = s.ny;
-  p.nz = s.nz;
+  copy_positions_and_normals(p, s);
   if constexpr (requires { s.col[0]; })
     for (int c = 0; c < 4; ++c) p.color[c] = s.col[c];
   p.count = count;

@@ -96,13 +96,12 @@ TEST_P(IsaAgreement, FusedSetsGiveTheSameBytesAndThePortableSetIsOneLevelAway) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Demos, IsaAgreement, ::testing::ValuesIn(softlight::demo_names()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string n = info.param;
-                           for (char& c : n)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return n;
-                         });
+// Test names are the demos' with '_' for what GoogleTest does not take.
+INSTANTIATE_TEST_SUITE_P(Demos, IsaAgreement, ::testing::ValuesIn(softlight::demo_names()), [](const auto& info) {
+  std::string name = info.param;
+  std::replace_if(name.begin(), name.end(), [](unsigned char c) { return !std::isalnum(c); }, '_');
+  return name;
+});
 
 TEST(IsaSwitch, ANameThatIsNoSetIsRefused) {
   const fs::path out = scratch("isa-refused") / "out.png";
