@@ -48,12 +48,19 @@ struct ShaderInput {
   Vec3 scene_ambient{0, 0, 0};
   Viewer viewer = Viewer::kLocal;
   Reflection reflection = Reflection::kBlinnPhong;
-  const LightingModel* model = nullptr;  // for standard_terms
 
   // The standard equation's terms for these points (unclamped, per channel arrays of
-  // `count` floats), as the renderer would have computed them; alpha may be null.
+  // `count` floats), as the renderer would have computed them; alpha may be null. An
+  // input the renderer did not make (a test's own) has no terms: the arrays are left
+  // as they are.
   void standard_terms(float* const ambient[3], float* const diffuse[3], float* const specular[3],
                       float* alpha) const;
+
+ private:
+  // The renderer's own form of the lights, which standard_terms evaluates: set by the
+  // renderer, opaque to shaders.
+  friend struct ShaderInputAccess;
+  const LightingModel* model_ = nullptr;
 };
 
 // Where a shader writes: four arrays of `count` floats (linear RGBA, unclamped).

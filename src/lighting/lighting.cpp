@@ -97,9 +97,14 @@ EyeLight to_eye_light(const Light& light, const Mat4& eye_from_world) {
 
 namespace softlight {
 
+// The renderer's access to ShaderInput's private model (a friend of ShaderInput).
+struct ShaderInputAccess {
+  static void set_model(ShaderInput& in, const LightingModel* model) { in.model_ = model; }
+};
+
 void ShaderInput::standard_terms(float* const ambient[3], float* const diffuse[3], float* const specular[3],
                                  float* alpha) const {
-  if (!model || !material) return;
+  if (!model_ || !material) return;
   std::vector<float> scratch;
   if (!alpha) {
     scratch.resize(static_cast<std::size_t>(count));
@@ -109,7 +114,7 @@ void ShaderInput::standard_terms(float* const ambient[3], float* const diffuse[3
                      {diffuse[0], diffuse[1], diffuse[2]},
                      {specular[0], specular[1], specular[2]},
                      alpha};
-  shade(*model, *material, ColorMaterial::kNone, points_of(*this, count), t);
+  shade(*model_, *material, ColorMaterial::kNone, points_of(*this, count), t);
 }
 
 void shade_or_hook(const SurfaceShader* shader, const LightingModel& model, const Material& material,
@@ -126,7 +131,7 @@ void shade_or_hook(const SurfaceShader* shader, const LightingModel& model, cons
   in.scene_ambient = model.scene_ambient;
   in.viewer = model.viewer;
   in.reflection = model.reflection;
-  in.model = &model;
+  ShaderInputAccess::set_model(in, &model);
   shader->shade(in, ShaderOutput{terms.ambient[0], terms.ambient[1], terms.ambient[2], terms.alpha});
   for (int c = 0; c < 3; ++c)
     for (int i = 0; i < points.count; ++i) terms.diffuse[c][i] = terms.specular[c][i] = 0.0f;
