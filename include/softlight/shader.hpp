@@ -2,12 +2,12 @@
 //
 // The renderer calls SurfaceShader::shade wherever it would evaluate the equation for
 // that object: per pixel in Phong shading, per vertex in Gouraud shading, per face (or
-// provoking vertex) in flat shading, always in batches of points in eye space. The
+// provoking vertex) in flat shading, always in packets of points in eye space. The
 // hook writes each point's linear RGBA colour; the renderer clamps it to [0, 1] and
 // interpolates it as it would the equation's colour. Texture maps, ambient occlusion and
 // shadows are not applied to hooked objects (the hook gets what it needs to do its
 // own, including the standard terms on request). Objects without a hook take one
-// pointer test per batch and nothing else.
+// pointer test per packet and nothing else.
 #pragma once
 
 #include <span>
@@ -32,7 +32,7 @@ struct EyeLight {
 
 struct LightingModel;
 
-// A batch of points to shade, structure of arrays, eye space (the eye at the origin
+// A packet of points to shade, structure of arrays, eye space (the eye at the origin
 // looking down -z). Normals are unit length and face the viewer's side (flipped for
 // back faces under two-sided lighting).
 struct ShaderInput {

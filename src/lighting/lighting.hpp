@@ -1,6 +1,7 @@
 // The lighting equation of DESIGN.md (the OpenGL 1.x equation, GL 2.1 section 2.14.1),
-// evaluated for batches of points in eye space. This is the only implementation of
-// the equation: flat, Gouraud and Phong shading all call shade().
+// evaluated for packets of points in eye space (the points of one shade() call, which
+// the kernel works through in fixed blocks). This is the only implementation of the
+// equation: flat, Gouraud and Phong shading all call shade().
 #pragma once
 
 #include <span>

@@ -131,7 +131,8 @@ struct TileJob {
   bool whole_tile = true;
 };
 
-// Structure-of-arrays space for one call of the lighting kernel.
+// Structure-of-arrays space for one call of the lighting kernel: a packet of up to
+// kCapacity points.
 struct ShadeScratch {
   static constexpr int kCapacity = 256;
   float px[kCapacity], py[kCapacity], pz[kCapacity];
@@ -209,7 +210,7 @@ template <TargetFormat kFormat>
   }
 }
 
-// The colours the terms of point i of a shaded group make (GL 2.1 sections 2.14.1 and
+// The colours the terms of point i of a shaded packet make (GL 2.1 sections 2.14.1 and
 // 3.9): the primary colour is ambient + diffuse, plus specular unless separate specular
 // keeps that apart as the secondary colour; alpha is the terms' alpha. A debug output
 // (RenderOutput kAmbient, kDiffuse, kSpecular) is its one term as the primary colour,

@@ -1,4 +1,4 @@
-// Shadow-map lookups: how much of a light reaches each of a batch of points. Compiled
+// Shadow-map lookups: how much of a light reaches each of a packet of points. Compiled
 // once (not per instruction set) and called from the vertex stage and the tile stage.
 #pragma once
 

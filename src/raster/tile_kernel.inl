@@ -534,7 +534,7 @@ const Layouts& layouts() {
   return l;
 }
 
-// The shaded colours of a group's points into their pixels (point_colors,
+// The shaded colours of a packet's points into their pixels (point_colors,
 // pixel_channel).
 void combine(const ShadeScratch& k, int n, bool separate_specular, RenderOutput output,
              const std::uint16_t* pixel, float (*color)[4]) {
@@ -546,7 +546,7 @@ void combine(const ShadeScratch& k, int n, bool separate_specular, RenderOutput 
   }
 }
 
-// Scales the ambient terms of a batch by the ambient-occlusion factors of its pixels,
+// Scales the ambient terms of a packet by the ambient-occlusion factors of its pixels,
 // leaving emission (the material's, or the colour's under GL_EMISSION colour material)
 // as it is.
 void occlude_ambient(const TileJob& job, int x0, int y0, const Material& material, ColorMaterial cm, int n,

@@ -1,5 +1,5 @@
-// shade() on batches must give the same terms as shade_point() on each point: the
-// kernel works in blocks of 64 points, so counts around multiples of 64 exercise the
+// shade() on packets of points (the points of one call) must give the same terms as
+// shade_point() on each point: the kernel works in blocks of 64 points, so counts around multiples of 64 exercise the
 // partial last block. Also every instruction-set variant of the kernel that the
 // processor can run must agree with the portable one.
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "core/cpu.hpp"
 #include "lighting/kernels.hpp"
 #include "lighting/lighting.hpp"
 #include "lighting_checks.hpp"
@@ -21,10 +22,10 @@ namespace {
 constexpr int kPoints = 200;
 
 // Random points in front of the eye with unit normals and RGBA colours, SoA.
-struct Batch {
+struct Packet {
   std::vector<float> px, py, pz, nx, ny, nz, color[4];
 
-  explicit Batch(int n) {
+  explicit Packet(int n) {
     std::mt19937 rng(20240611u);
     std::uniform_real_distribution<float> xy(-5, 5), z(-20, -1), unit(-1, 1), c01(0, 1);
     for (int i = 0; i < n; ++i) {
@@ -134,14 +135,14 @@ Material busy_material() {
 }
 
 // Bitwise equal, or within 1e-6 relative to the magnitude (at least 1e-6 absolute).
-bool same(float batch, float single, int& bitwise_differences) {
-  if (batch == single) return true;
+bool same(float packet, float single, int& bitwise_differences) {
+  if (packet == single) return true;
   ++bitwise_differences;
-  return std::fabs(batch - single) <= 1e-6f * std::max(1.0f, std::fabs(single));
+  return std::fabs(packet - single) <= 1e-6f * std::max(1.0f, std::fabs(single));
 }
 
-TEST(LightingBatch, ShadeMatchesShadePointOnEveryPoint) {
-  const Batch batch(kPoints);
+TEST(LightingPacket, ShadeMatchesShadePointOnEveryPoint) {
+  const Packet packet(kPoints);
   const Material material = busy_material();
   int compared = 0, bitwise_differences = 0;
   for (Reflection reflection : {Reflection::kPhong, Reflection::kBlinnPhong})
@@ -155,13 +156,13 @@ TEST(LightingBatch, ShadeMatchesShadePointOnEveryPoint) {
                        << static_cast<int>(cm) << ", count " << count);
           const LightingModel model = busy_model(reflection, viewer);
           Output out(count);
-          shade(model, material, cm, batch.points(count), out.terms());
+          shade(model, material, cm, packet.points(count), out.terms());
           ASSERT_TRUE(out.guard_intact()) << "shade() wrote past the last point";
           for (int i = 0; i < count; ++i) {
             const PointTerms one = shade_point(
-                model, material, {batch.px[i], batch.py[i], batch.pz[i]},
-                {batch.nx[i], batch.ny[i], batch.nz[i]}, cm,
-                {batch.color[0][i], batch.color[1][i], batch.color[2][i], batch.color[3][i]});
+                model, material, {packet.px[i], packet.py[i], packet.pz[i]},
+                {packet.nx[i], packet.ny[i], packet.nz[i]}, cm,
+                {packet.color[0][i], packet.color[1][i], packet.color[2][i], packet.color[3][i]});
             const PointTerms many = out.at(i);
             for (int c = 0; c < 3; ++c) {
               ASSERT_TRUE(same(many.ambient[c], one.ambient[c], bitwise_differences))
@@ -180,30 +181,27 @@ TEST(LightingBatch, ShadeMatchesShadePointOnEveryPoint) {
   RecordProperty("bitwise_differences", bitwise_differences);
 }
 
-TEST(LightingBatch, EmptyBatchWritesNothing) {
-  const Batch batch(1);
+TEST(LightingPacket, EmptyPacketWritesNothing) {
+  const Packet packet(1);
   Output out(0);
   shade(busy_model(Reflection::kBlinnPhong, Viewer::kLocal), busy_material(),
-        ColorMaterial::kNone, batch.points(0), out.terms());
+        ColorMaterial::kNone, packet.points(0), out.terms());
   EXPECT_TRUE(out.guard_intact());
 }
 
-TEST(LightingBatch, EveryInstructionSetVariantAgrees) {
+TEST(LightingPacket, EveryInstructionSetVariantAgrees) {
   using Kernel = void (*)(const LightingModel&, const Material&, ColorMaterial,
                           const ShadePoints&, const ShadeTerms&);
-  __builtin_cpu_init();
   struct Variant {
     const char* name;
     Kernel kernel;
     bool available;
   };
   const Variant variants[] = {
-      {"avx2", avx2::shade, __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")},
-      {"avx512", avx512::shade,
-       __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-           __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl")},
+      {"avx2", avx2::shade, cpu_supports(Isa::kAvx2)},
+      {"avx512", avx512::shade, cpu_supports(Isa::kAvx512)},
   };
-  const Batch batch(kPoints);
+  const Packet packet(kPoints);
   const Material material = busy_material();
   float max_difference = 0;
   for (const Variant& v : variants) {
@@ -218,9 +216,9 @@ TEST(LightingBatch, EveryInstructionSetVariantAgrees) {
                                           << static_cast<int>(viewer));
         const LightingModel model = busy_model(reflection, viewer);
         Output want(kPoints), got(kPoints);
-        generic::shade(model, material, ColorMaterial::kDiffuse, batch.points(kPoints),
+        generic::shade(model, material, ColorMaterial::kDiffuse, packet.points(kPoints),
                        want.terms());
-        v.kernel(model, material, ColorMaterial::kDiffuse, batch.points(kPoints), got.terms());
+        v.kernel(model, material, ColorMaterial::kDiffuse, packet.points(kPoints), got.terms());
         ASSERT_TRUE(got.guard_intact());
         for (int i = 0; i < kPoints; ++i) {
           const PointTerms a = want.at(i), b = got.at(i);
