@@ -253,9 +253,9 @@ void store_won_pixels(const TileJob& job, const float (*c)[4], const std::uint32
   });
 }
 
-// `raw`: a float target keeps linear light, unclamped (TileJob::float_encoded_store).
 void store_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts) {
   const ColorTarget& t = job.target;
+  // Raw: a float target keeps linear light, unclamped (TileJob::float_encoded_store).
   const bool raw = t.format == TargetFormat::kRgba32f && !job.float_encoded_store;
   if (!job.whole_tile) {
     for (int y = 0; y < h; ++y) {
