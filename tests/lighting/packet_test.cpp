@@ -1,7 +1,7 @@
 // shade() on packets of points (the points of one call) must give the same terms as
-// shade_point() on each point: the kernel works in blocks of 64 points, so counts around multiples of 64 exercise the
-// partial last block. Also every instruction-set variant of the kernel that the
-// processor can run must agree with the portable one.
+// shade_point() on each point: the kernel works in blocks of 64 points, so counts
+// around multiples of 64 exercise the partial last block. Also every instruction-set
+// variant of the kernel that the processor can run must agree with the portable one.
 #include <gtest/gtest.h>
 
 #include <algorithm>
