@@ -244,9 +244,10 @@ struct PointColors {
 }
 
 // A pixel's colour channel: the primary colour clamped (a textured pixel is textured
-// there, texture_fragments), the secondary added, the sum clamped.
-[[gnu::always_inline]] static inline float pixel_channel(float primary, float secondary) {
-  return clamp01(clamp01(primary) + secondary);
+// there, texture_fragments), then with separate specular the secondary added and the sum
+// clamped (without, there is no secondary colour).
+[[gnu::always_inline]] static inline float pixel_channel(float primary, float secondary, bool separate_specular) {
+  return separate_specular ? clamp01(clamp01(primary) + secondary) : clamp01(primary);
 }
 
 // Tile scratch is laid out for the largest tile: pixel (x, y) of a tile at

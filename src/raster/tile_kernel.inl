@@ -535,15 +535,27 @@ const Layouts& layouts() {
 }
 
 // The shaded colours of a packet's points into their pixels (point_colors,
-// pixel_channel).
-void combine(const ShadeScratch& k, int n, bool separate_specular, RenderOutput output,
-             const std::uint16_t* pixel, float (*color)[4]) {
+// pixel_channel). combine calls it with constant settings, so that each case gets its
+// own loop.
+[[gnu::always_inline]] inline void combine_points(const ShadeScratch& k, int n, bool separate_specular,
+                                                  RenderOutput output, const std::uint16_t* pixel,
+                                                  float (*color)[4]) {
   for (int i = 0; i < n; ++i) {
     const PointColors p = point_colors(k, i, separate_specular, output);
     float* rgba = color[pixel[i]];
-    for (int c = 0; c < 3; ++c) rgba[c] = pixel_channel(p.primary[c], p.secondary[c]);
+    for (int c = 0; c < 3; ++c) rgba[c] = pixel_channel(p.primary[c], p.secondary[c], separate_specular);
     rgba[3] = clamp01(p.primary[3]);
   }
+}
+
+void combine(const ShadeScratch& k, int n, bool separate_specular, RenderOutput output,
+             const std::uint16_t* pixel, float (*color)[4]) {
+  if (output == RenderOutput::kAmbient || output == RenderOutput::kDiffuse || output == RenderOutput::kSpecular)
+    combine_points(k, n, false, output, pixel, color);
+  else if (separate_specular)
+    combine_points(k, n, true, RenderOutput::kColor, pixel, color);
+  else
+    combine_points(k, n, false, RenderOutput::kColor, pixel, color);
 }
 
 // Scales the ambient terms of a packet by the ambient-occlusion factors of its pixels,
