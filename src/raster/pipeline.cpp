@@ -31,8 +31,8 @@ VertexOut lerp(const VertexOut& a, const VertexOut& b, float t) {
 
 // Per-vertex (and per-face) colours, each clamped, as GL clamps lit vertex colours
 // before interpolation.
-void vertex_colors(const ShadeScratch& k, int i, bool separate_specular, RenderOutput output, float* primary,
-                   float* secondary) {
+[[gnu::always_inline]] inline void vertex_colors(const ShadeScratch& k, int i, bool separate_specular,
+                                                 RenderOutput output, float* primary, float* secondary) {
   const PointColors p = point_colors(k, i, separate_specular, output);
   for (int c = 0; c < 4; ++c) primary[c] = clamp01(p.primary[c]);
   for (int c = 0; c < 3; ++c) secondary[c] = clamp01(p.secondary[c]);
