@@ -2,12 +2,12 @@
 //
 // The renderer calls SurfaceShader::shade wherever it would evaluate the equation for
 // that object: per pixel in Phong shading, per vertex in Gouraud shading, per face (or
-// provoking vertex) in flat shading, always in batches of points in eye space. The
+// provoking vertex) in flat shading, always in packets of points in eye space. The
 // hook writes each point's linear RGBA colour; the renderer clamps it to [0, 1] and
 // interpolates it as it would the equation's colour. Texture maps, ambient occlusion and
 // shadows are not applied to hooked objects (the hook gets what it needs to do its
 // own, including the standard terms on request). Objects without a hook take one
-// pointer test per batch and nothing else.
+// pointer test per packet and nothing else.
 #pragma once
 
 #include <span>
@@ -34,7 +34,7 @@ struct EyeLight {
 
 struct LightingModel;
 
-// A batch of points to shade, structure of arrays, eye space (the eye at the origin
+// A packet of points to shade, structure of arrays, eye space (the eye at the origin
 // looking down -z). Normals are unit length and face the viewer's side (flipped for
 // back faces under two-sided lighting).
 struct ShaderInput {
@@ -50,12 +50,19 @@ struct ShaderInput {
   Vec3 scene_ambient{0, 0, 0};
   Viewer viewer = Viewer::kLocal;
   Reflection reflection = Reflection::kBlinnPhong;
-  const LightingModel* model = nullptr;  // for standard_terms
 
   // The standard equation's terms for these points (unclamped, per channel arrays of
-  // `count` floats), as the renderer would have computed them; alpha may be null.
+  // `count` floats), as the renderer would have computed them; alpha may be null. An
+  // input the renderer did not make (a test's own) has no terms: the arrays are left
+  // as they are.
   void standard_terms(float* const ambient[3], float* const diffuse[3], float* const specular[3],
                       float* alpha) const;
+
+ private:
+  // The renderer's own form of the lights, which standard_terms evaluates: set by the
+  // renderer, opaque to shaders.
+  friend struct ShaderInputAccess;
+  const LightingModel* model_ = nullptr;
 };
 
 // Where a shader writes: four arrays of `count` floats (linear RGBA, unclamped).

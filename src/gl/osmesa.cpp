@@ -3,9 +3,12 @@
 // way Mesa's do: a null context, GL_FALSE, or nothing at all.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
+#include "core/cpu.hpp"
 #include "gl/api.hpp"
+#include "softlight/error.hpp"
 
 namespace softlight::gl {
 
@@ -47,6 +50,15 @@ int depth_buffer_bits(GLint requested) {
 OSMesaContext create(GLenum format, GLint depth_bits, GLint stencil_bits, GLint accum_bits, OSMesaContext share) {
   ColorFormat f;
   if (!color_format(format, f)) return nullptr;
+  // The kernels' instruction set is decided once per process; a SOFTLIGHT_ISA this CPU
+  // cannot run (or that names no set) makes every context fail, with the reason, as
+  // a program expects a context it cannot have to fail.
+  try {
+    selected_isa();
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "softlight-gl: %s\n", e.what());
+    return nullptr;
+  }
   std::shared_ptr<ListStore> lists = share ? from_handle(share)->list_store : std::make_shared<ListStore>();
   auto* c = new Context(f, depth_buffer_bits(depth_bits), std::max(stencil_bits, 0), std::max(accum_bits, 0),
                         std::move(lists));

@@ -1,6 +1,7 @@
 // The lighting equation of DESIGN.md (the OpenGL 1.x equation, GL 2.1 section 2.14.1),
-// evaluated for batches of points in eye space. This is the only implementation of
-// the equation: flat, Gouraud and Phong shading all call shade().
+// evaluated for packets of points in eye space (the points of one shade() call, which
+// the kernel works through in fixed blocks). This is the only implementation of the
+// equation: flat, Gouraud and Phong shading all call shade().
 #pragma once
 
 #include <span>
@@ -58,6 +59,39 @@ struct ShadeTerms {
 
 void shade(const LightingModel& model, const Material& material, ColorMaterial color_material,
            const ShadePoints& points, const ShadeTerms& terms);
+
+// ShadePoints and ShadeTerms over a structure of arrays that names its columns px, py,
+// pz, nx, ny, nz, col[4] (colours, optional) and amb[3], dif[3], spe[3], alpha (and
+// copy_positions_and_normals between any two such, ShaderInput among them). Static
+// (a copy per translation unit) because the per-instruction-set kernels use them too:
+// see src/raster/pipeline_internal.hpp.
+template <class To, class From>
+[[gnu::always_inline]] static inline void copy_positions_and_normals(To& to, const From& from) {
+  to.px = from.px, to.py = from.py, to.pz = from.pz;
+  to.nx = from.nx, to.ny = from.ny, to.nz = from.nz;
+}
+
+template <class Soa>
+[[gnu::always_inline]] static inline ShadePoints points_of(const Soa& s, int count) {
+  ShadePoints p;
+  copy_positions_and_normals(p, s);
+  if constexpr (requires { s.col[0]; })
+    for (int c = 0; c < 4; ++c) p.color[c] = s.col[c];
+  p.count = count;
+  return p;
+}
+
+template <class Soa>
+[[gnu::always_inline]] static inline ShadeTerms terms_of(Soa& s) {
+  ShadeTerms t;
+  for (int c = 0; c < 3; ++c) {
+    t.ambient[c] = s.amb[c];
+    t.diffuse[c] = s.dif[c];
+    t.specular[c] = s.spe[c];
+  }
+  t.alpha = s.alpha;
+  return t;
+}
 
 // shade(), or the custom shader when there is one: its colour becomes the ambient term
 // (diffuse and specular 0), so clamping and interpolation treat it as the equation's.

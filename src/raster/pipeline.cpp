@@ -8,6 +8,7 @@
 #include <deque>
 #include <string>
 
+#include "core/cpu.hpp"
 #include "core/thread_pool.hpp"
 #include "raster/pipeline_internal.hpp"
 #include "raster/shadow_lookup.hpp"
@@ -28,59 +29,13 @@ VertexOut lerp(const VertexOut& a, const VertexOut& b, float t) {
   return r;
 }
 
-inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
-
-ShadePoints points_of(const ShadeScratch& k, int count) {
-  ShadePoints p;
-  p.px = k.px;
-  p.py = k.py;
-  p.pz = k.pz;
-  p.nx = k.nx;
-  p.ny = k.ny;
-  p.nz = k.nz;
-  for (int c = 0; c < 4; ++c) p.color[c] = k.col[c];
-  p.count = count;
-  return p;
-}
-
-ShadeTerms terms_of(ShadeScratch& k) {
-  ShadeTerms t;
-  for (int c = 0; c < 3; ++c) {
-    t.ambient[c] = k.amb[c];
-    t.diffuse[c] = k.dif[c];
-    t.specular[c] = k.spe[c];
-  }
-  t.alpha = k.alpha;
-  return t;
-}
-
-// Per-vertex (and per-face) colours, clamped as GL clamps lit vertex colours before
-// interpolation; with separate specular the secondary colour is kept apart. Debug
-// outputs keep one term, alpha 1.
-void vertex_colors(const ShadeScratch& k, int i, bool separate_specular, RenderOutput output, float* primary,
-                   float* secondary) {
-  const float(*term)[ShadeScratch::kCapacity] =
-      output == RenderOutput::kAmbient ? k.amb : (output == RenderOutput::kDiffuse ? k.dif : k.spe);
-  if (output == RenderOutput::kAmbient || output == RenderOutput::kDiffuse ||
-      output == RenderOutput::kSpecular) {
-    for (int c = 0; c < 3; ++c) {
-      primary[c] = clamp01(term[c][i]);
-      secondary[c] = 0.0f;
-    }
-    primary[3] = 1.0f;
-    return;
-  }
-  for (int c = 0; c < 3; ++c) {
-    float p = k.amb[c][i] + k.dif[c][i];
-    if (separate_specular) {
-      primary[c] = clamp01(p);
-      secondary[c] = clamp01(k.spe[c][i]);
-    } else {
-      primary[c] = clamp01(p + k.spe[c][i]);
-      secondary[c] = 0.0f;
-    }
-  }
-  primary[3] = clamp01(k.alpha[i]);
+// Per-vertex (and per-face) colours, each clamped, as GL clamps lit vertex colours
+// before interpolation.
+[[gnu::always_inline]] inline void vertex_colors(const ShadeScratch& k, int i, bool separate_specular,
+                                                 RenderOutput output, float* primary, float* secondary) {
+  const PointColors p = point_colors(k, i, separate_specular, output);
+  for (int c = 0; c < 4; ++c) primary[c] = clamp01(p.primary[c]);
+  for (int c = 0; c < 3; ++c) secondary[c] = clamp01(p.secondary[c]);
 }
 
 int vertices_per(Primitive p) { return p == Primitive::kTriangles ? 3 : (p == Primitive::kLines ? 2 : 1); }
@@ -650,6 +605,7 @@ struct Pipeline::Impl {
 
   std::vector<TileState> tile_states;
   std::vector<ChunkView> chunk_views;
+  TileFn tile_kernel = generic::run_tile;  // the selected instruction set's, set per frame
 
   void render(const Frame& frame, const ColorTarget& color, float* depth);
   void make_batches(std::size_t budget);
@@ -669,16 +625,14 @@ void Pipeline::render(const Frame& frame, const ColorTarget& color, float* depth
 
 namespace {
 
-TileFn pick_tile_kernel() {
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl"))
-    return avx512::run_tile;
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return avx2::run_tile;
+TileFn tile_kernel_for(Isa isa) {
+  switch (isa) {
+    case Isa::kAvx512: return avx512::run_tile;
+    case Isa::kAvx2: return avx2::run_tile;
+    case Isa::kGeneric: break;
+  }
   return generic::run_tile;
 }
-
-const TileFn kRunTile = pick_tile_kernel();
 
 TileState tile_state_of(const DrawState& s) {
   TileState t;
@@ -715,6 +669,9 @@ void Pipeline::Impl::render(const Frame& frame, const ColorTarget& target, float
   if (target.width < 1 || target.height < 1 || target.width > kMaxImageSide || target.height > kMaxImageSide)
     throw LimitError("render target size is outside 1.." + std::to_string(kMaxImageSide));
   check_tile_size(frame.tile_size);
+  // Decided here, before any worker runs, so that a refused SOFTLIGHT_ISA is reported
+  // once and every kernel of the frame runs the same set.
+  tile_kernel = tile_kernel_for(selected_isa());
   const int threads = pool.size();
   while (static_cast<int>(shade_scratch.size()) < threads)
     shade_scratch.push_back(std::make_unique<ShadeScratch>());
@@ -1027,7 +984,7 @@ void Pipeline::Impl::run_batch(const Frame& frame, const SetupContext& ctx, cons
   std::atomic<int> tiles_done{0};
   const int in_batch = static_cast<int>(run_tiles.size());
   pool.parallel_for(in_batch, [&](int i, int worker) {
-    kRunTile(job, run_tiles[i], *tile_scratch[worker]);
+    tile_kernel(job, run_tiles[i], *tile_scratch[worker]);
     progress(tiles_done.fetch_add(1, std::memory_order_relaxed) + 1, in_batch);
   });
   if (in_batch == 0) progress(0, 0);
@@ -1039,9 +996,8 @@ void Pipeline::Impl::encode_float_target(const ColorTarget& t) {
   pool.parallel_for(t.height, [&](int y, int) {
     float* p = reinterpret_cast<float*>(t.data + y * t.row_stride);
     for (int x = 0; x < t.width; ++x) {
-      for (int k = 0; k < 3; ++k) p[4 * x + k] = srgb_encode(p[4 * x + k]);
-      if (t.clamp)
-        for (int k = 0; k < 4; ++k) p[4 * x + k] = clamp01(p[4 * x + k]);
+      gamma_encode(t.gamma, p + 4 * x);
+      store_pixel<TargetFormat::kRgba32f>(p + 4 * x, t.clamp, reinterpret_cast<std::uint8_t*>(p + 4 * x));
     }
   });
 }

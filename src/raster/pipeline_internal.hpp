@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 #include "lighting/lighting.hpp"
 #include "raster/frame.hpp"
@@ -130,7 +131,8 @@ struct TileJob {
   bool whole_tile = true;
 };
 
-// Structure-of-arrays space for one call of the lighting kernel.
+// Structure-of-arrays space for one call of the lighting kernel: a packet of up to
+// kCapacity points.
 struct ShadeScratch {
   static constexpr int kCapacity = 256;
   float px[kCapacity], py[kCapacity], pz[kCapacity];
@@ -143,6 +145,110 @@ struct ShadeScratch {
   std::vector<float> visibility;
   std::vector<const float*> visibility_of;
 };
+
+// A colour channel clamped to [0, 1]; NaN becomes 0.
+[[gnu::always_inline]] static inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
+// Where a target format keeps a pixel: bpp bytes; channel k of an 8-bit format in byte
+// order[k] (order[3] < 0: no alpha); the float format as four floats, RGBA.
+struct PixelLayout {
+  int bpp;
+  int order[4];
+};
+
+static constexpr PixelLayout layout_of(TargetFormat f) {
+  switch (f) {
+    case TargetFormat::kRgba8: return {4, {0, 1, 2, 3}};
+    case TargetFormat::kBgra8: return {4, {2, 1, 0, 3}};
+    case TargetFormat::kArgb8: return {4, {1, 2, 3, 0}};
+    case TargetFormat::kRgb8: return {3, {0, 1, 2, -1}};
+    case TargetFormat::kBgr8: return {3, {2, 1, 0, -1}};
+    case TargetFormat::kRgba32f: break;
+  }
+  return {16, {0, 1, 2, 3}};
+}
+
+// fn(std::integral_constant<TargetFormat, f>{}): code for a target format chosen once
+// (per row or tile), not per pixel.
+template <class Fn>
+[[gnu::always_inline]] static inline void for_format(TargetFormat f, Fn&& fn) {
+  switch (f) {
+    case TargetFormat::kRgba8: return fn(std::integral_constant<TargetFormat, TargetFormat::kRgba8>{});
+    case TargetFormat::kBgra8: return fn(std::integral_constant<TargetFormat, TargetFormat::kBgra8>{});
+    case TargetFormat::kArgb8: return fn(std::integral_constant<TargetFormat, TargetFormat::kArgb8>{});
+    case TargetFormat::kRgb8: return fn(std::integral_constant<TargetFormat, TargetFormat::kRgb8>{});
+    case TargetFormat::kBgr8: return fn(std::integral_constant<TargetFormat, TargetFormat::kBgr8>{});
+    case TargetFormat::kRgba32f: return fn(std::integral_constant<TargetFormat, TargetFormat::kRgba32f>{});
+  }
+}
+
+// round(clamp(v) * 255), branch-free for the vectorizer (NaN maps to 0).
+[[gnu::always_inline]] static inline std::uint8_t unorm8(float v) {
+  return static_cast<std::uint8_t>(static_cast<int>(clamp01(v) * 255.0f + 0.5f));
+}
+
+// A target's encoding of a linear RGBA colour: the one rule of every path that writes a
+// target (a tile's store, the pixels a later batch wins, a float target encoded at the
+// end of its frame). Two steps, so that a tile can take the first as one pass:
+// 1. an sRGB target's RGB through the sRGB transfer function;
+[[gnu::always_inline]] static inline void gamma_encode(Gamma gamma, float* rgba) {
+  if (gamma == Gamma::kSrgb)
+    for (int k = 0; k < 3; ++k) rgba[k] = srgb_encode(rgba[k]);
+}
+
+// 2. the format's storage at p: 8-bit channels rounded (clamped first) into their bytes;
+//    floats as they are, clamped to [0, 1] when `clamp` (ColorTarget::clamp).
+template <TargetFormat kFormat>
+[[gnu::always_inline]] static inline void store_pixel(const float* rgba, bool clamp, std::uint8_t* p) {
+  if constexpr (kFormat == TargetFormat::kRgba32f) {
+    float* f = reinterpret_cast<float*>(p);
+    for (int k = 0; k < 4; ++k) f[k] = clamp ? clamp01(rgba[k]) : rgba[k];
+  } else {
+    constexpr PixelLayout layout = layout_of(kFormat);
+    for (int k = 0; k < 4; ++k)
+      if (layout.order[k] >= 0) p[layout.order[k]] = unorm8(rgba[k]);
+  }
+}
+
+// The colours the terms of point i of a shaded packet make (GL 2.1 sections 2.14.1 and
+// 3.9): the primary colour is ambient + diffuse, plus specular unless separate specular
+// keeps that apart as the secondary colour; alpha is the terms' alpha. A debug output
+// (RenderOutput kAmbient, kDiffuse, kSpecular) is its one term as the primary colour,
+// alpha 1, no secondary. Unclamped: GL clamps where the colours are used, a vertex or a
+// face each colour before interpolation, a pixel as pixel_channel does.
+struct PointColors {
+  float primary[4];
+  float secondary[3];
+};
+
+[[gnu::always_inline]] static inline PointColors point_colors(const ShadeScratch& k, int i, bool separate_specular,
+                                                              RenderOutput output) {
+  PointColors p;
+  if (output == RenderOutput::kAmbient || output == RenderOutput::kDiffuse || output == RenderOutput::kSpecular) {
+    const float(*term)[ShadeScratch::kCapacity] =
+        output == RenderOutput::kAmbient ? k.amb : (output == RenderOutput::kDiffuse ? k.dif : k.spe);
+    for (int c = 0; c < 3; ++c) {
+      p.primary[c] = term[c][i];
+      p.secondary[c] = 0.0f;
+    }
+    p.primary[3] = 1.0f;
+    return p;
+  }
+  for (int c = 0; c < 3; ++c) {
+    const float lit = k.amb[c][i] + k.dif[c][i];
+    p.primary[c] = separate_specular ? lit : lit + k.spe[c][i];
+    p.secondary[c] = separate_specular ? k.spe[c][i] : 0.0f;
+  }
+  p.primary[3] = k.alpha[i];
+  return p;
+}
+
+// A pixel's colour channel: the primary colour clamped (a textured pixel is textured
+// there, texture_fragments), then with separate specular the secondary added and the sum
+// clamped (without, there is no secondary colour).
+[[gnu::always_inline]] static inline float pixel_channel(float primary, float secondary, bool separate_specular) {
+  return separate_specular ? clamp01(clamp01(primary) + secondary) : clamp01(primary);
+}
 
 // Tile scratch is laid out for the largest tile: pixel (x, y) of a tile at
 // y * kTileStride + x whatever the tile size.

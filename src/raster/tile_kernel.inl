@@ -17,8 +17,6 @@ namespace softlight::raster::SOFTLIGHT_ISA {
 
 namespace {
 
-[[gnu::always_inline]] inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
-
 // Scales (x, y, z) to length `sign` (+1 or -1); a zero, infinite or NaN vector (which
 // extreme projective matrices can interpolate) becomes 0. Branch-free for the vectorizer.
 [[gnu::always_inline]] inline void unit_or_zero(float& x, float& y, float& z, float sign) {
@@ -162,25 +160,6 @@ const ByteToFloat& byte_to_float() {
   return table;
 }
 
-// Where a target format keeps a pixel: bpp bytes, channel k of an 8-bit format in byte
-// order[k] (order[3] < 0: no alpha).
-struct PixelLayout {
-  int bpp;
-  int order[4];
-};
-
-PixelLayout layout_of(TargetFormat f) {
-  switch (f) {
-    case TargetFormat::kRgba8: return {4, {0, 1, 2, 3}};
-    case TargetFormat::kBgra8: return {4, {2, 1, 0, 3}};
-    case TargetFormat::kArgb8: return {4, {1, 2, 3, 0}};
-    case TargetFormat::kRgb8: return {3, {0, 1, 2, -1}};
-    case TargetFormat::kBgr8: return {3, {2, 1, 0, -1}};
-    case TargetFormat::kRgba32f: break;
-  }
-  return {16, {0, 1, 2, 3}};
-}
-
 // Row y of the tile from an 8-bit target: channel k of pixel x is byte
 // in[bpp * x + order[k]] (order[3] < 0: alpha 1), colour channels through `dec`,
 // alpha through `alpha`.
@@ -258,36 +237,25 @@ void load_depth(const TileJob& job, int x0, int y0, int w, int h, TileScratch& t
   }
 }
 
-// round(clamp(v) * 255), branch-free for the vectorizer (NaN maps to 0).
-[[gnu::always_inline]] inline std::uint8_t unorm8(float v) {
-  float c = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-  return static_cast<std::uint8_t>(static_cast<int>(c * 255.0f + 0.5f));
-}
-
-// The pixels of a tile row the tile's triangles won (TileJob::whole_tile false): each
-// encoded as store_tile's rows are.
+// The pixels of a tile row the tile's triangles won (TileJob::whole_tile false), encoded
+// as store_tile encodes whole rows.
 void store_won_pixels(const TileJob& job, const float (*c)[4], const std::uint32_t* ids, int w,
                       std::uint8_t* row, int x0, bool raw) {
   const ColorTarget& t = job.target;
-  const PixelLayout layout = layout_of(t.format);
-  for (int x = 0; x < w; ++x) {
-    if (ids[x] == kNoTriangle) continue;
-    float v[4] = {c[x][0], c[x][1], c[x][2], c[x][3]};
-    if (t.gamma == Gamma::kSrgb && !raw)
-      for (int k = 0; k < 3; ++k) v[k] = srgb_encode(v[k]);
-    std::uint8_t* p = row + layout.bpp * (x0 + x);
-    if (t.format == TargetFormat::kRgba32f) {
-      float* f = reinterpret_cast<float*>(p);
-      for (int k = 0; k < 4; ++k) f[k] = t.clamp && !raw ? clamp01(v[k]) : v[k];
-      continue;
+  for_format(t.format, [&](auto format) {
+    constexpr int bpp = layout_of(format).bpp;
+    for (int x = 0; x < w; ++x) {
+      if (ids[x] == kNoTriangle) continue;
+      float v[4] = {c[x][0], c[x][1], c[x][2], c[x][3]};
+      if (!raw) gamma_encode(t.gamma, v);
+      store_pixel<format>(v, t.clamp && !raw, row + bpp * (x0 + x));
     }
-    for (int k = 0; k < 4; ++k)
-      if (layout.order[k] >= 0) p[layout.order[k]] = unorm8(v[k]);
-  }
+  });
 }
 
 void store_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& ts) {
   const ColorTarget& t = job.target;
+  // Raw: a float target keeps linear light, unclamped (TileJob::float_encoded_store).
   const bool raw = t.format == TargetFormat::kRgba32f && !job.float_encoded_store;
   if (!job.whole_tile) {
     for (int y = 0; y < h; ++y) {
@@ -298,61 +266,21 @@ void store_tile(const TileJob& job, int x0, int y0, int w, int h, TileScratch& t
     }
     return;
   }
-  if (t.gamma == Gamma::kSrgb && !raw) {
+  if (!raw && t.gamma == Gamma::kSrgb) {
     for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
-        for (int k = 0; k < 3; ++k)
-          ts.color[y * kTileStride + x][k] = srgb_encode(ts.color[y * kTileStride + x][k]);
+      for (int x = 0; x < w; ++x) gamma_encode(t.gamma, ts.color[y * kTileStride + x]);
   }
-  for (int y = 0; y < h; ++y) {
-    std::uint8_t* row = t.data + (y0 + y) * t.row_stride;
-    std::memcpy(job.depth + static_cast<std::size_t>(y0 + y) * t.width + x0, ts.depth + y * kTileStride,
-                sizeof(float) * static_cast<std::size_t>(w));
-    const float(*c)[4] = ts.color + y * kTileStride;
-    switch (t.format) {
-      case TargetFormat::kRgba8: {
-        std::uint8_t* __restrict p = row + 4 * x0;
-        for (int x = 0; x < w; ++x)
-          for (int k = 0; k < 4; ++k) p[4 * x + k] = unorm8(c[x][k]);
-        break;
-      }
-      case TargetFormat::kBgra8: {
-        std::uint8_t* p = row + 4 * x0;
-        for (int x = 0; x < w; ++x) {
-          p[4 * x] = unorm8(c[x][2]), p[4 * x + 1] = unorm8(c[x][1]);
-          p[4 * x + 2] = unorm8(c[x][0]), p[4 * x + 3] = unorm8(c[x][3]);
-        }
-        break;
-      }
-      case TargetFormat::kArgb8: {
-        std::uint8_t* p = row + 4 * x0;
-        for (int x = 0; x < w; ++x) {
-          p[4 * x] = unorm8(c[x][3]), p[4 * x + 1] = unorm8(c[x][0]);
-          p[4 * x + 2] = unorm8(c[x][1]), p[4 * x + 3] = unorm8(c[x][2]);
-        }
-        break;
-      }
-      case TargetFormat::kRgb8: {
-        std::uint8_t* p = row + 3 * x0;
-        for (int x = 0; x < w; ++x)
-          for (int k = 0; k < 3; ++k) p[3 * x + k] = unorm8(c[x][k]);
-        break;
-      }
-      case TargetFormat::kBgr8: {
-        std::uint8_t* p = row + 3 * x0;
-        for (int x = 0; x < w; ++x) {
-          p[3 * x] = unorm8(c[x][2]), p[3 * x + 1] = unorm8(c[x][1]), p[3 * x + 2] = unorm8(c[x][0]);
-        }
-        break;
-      }
-      case TargetFormat::kRgba32f: {
-        float* p = reinterpret_cast<float*>(row) + 4 * x0;
-        for (int x = 0; x < w; ++x)
-          for (int k = 0; k < 4; ++k) p[4 * x + k] = t.clamp && !raw ? clamp01(c[x][k]) : c[x][k];
-        break;
-      }
+  const bool clamp = t.clamp && !raw;
+  for_format(t.format, [&](auto format) {
+    constexpr int bpp = layout_of(format).bpp;
+    for (int y = 0; y < h; ++y) {
+      std::memcpy(job.depth + static_cast<std::size_t>(y0 + y) * t.width + x0, ts.depth + y * kTileStride,
+                  sizeof(float) * static_cast<std::size_t>(w));
+      const float(*c)[4] = ts.color + y * kTileStride;
+      std::uint8_t* __restrict p = t.data + (y0 + y) * t.row_stride + bpp * x0;
+      for (int x = 0; x < w; ++x) store_pixel<format>(c[x], clamp, p + bpp * x);
     }
-  }
+  });
 }
 
 // Perspective-correct interpolation as plane equations in pixel coordinates: for a
@@ -606,31 +534,31 @@ const Layouts& layouts() {
   return l;
 }
 
-// The shaded colour of batch point i: without separate specular all terms are summed,
-// then clamped; with it the primary colour is clamped first (texturing goes there) and
-// the specular added after. Debug outputs take one term instead, alpha 1.
-void combine(const ShadeScratch& k, int n, bool separate_specular, RenderOutput output,
-             const std::uint16_t* pixel, float (*color)[4]) {
-  const float(*term)[ShadeScratch::kCapacity] =
-      output == RenderOutput::kAmbient ? k.amb : (output == RenderOutput::kDiffuse ? k.dif : k.spe);
-  const bool single = output == RenderOutput::kAmbient || output == RenderOutput::kDiffuse ||
-                      output == RenderOutput::kSpecular;
+// The shaded colours of a packet's points into their pixels (point_colors,
+// pixel_channel). combine calls it with constant settings, so that each case gets its
+// own loop.
+[[gnu::always_inline]] inline void combine_points(const ShadeScratch& k, int n, bool separate_specular,
+                                                  RenderOutput output, const std::uint16_t* pixel,
+                                                  float (*color)[4]) {
   for (int i = 0; i < n; ++i) {
+    const PointColors p = point_colors(k, i, separate_specular, output);
     float* rgba = color[pixel[i]];
-    if (single) {
-      for (int c = 0; c < 3; ++c) rgba[c] = clamp01(term[c][i]);
-      rgba[3] = 1.0f;
-      continue;
-    }
-    for (int c = 0; c < 3; ++c) {
-      const float primary = k.amb[c][i] + k.dif[c][i];
-      rgba[c] = separate_specular ? clamp01(clamp01(primary) + k.spe[c][i]) : clamp01(primary + k.spe[c][i]);
-    }
-    rgba[3] = clamp01(k.alpha[i]);
+    for (int c = 0; c < 3; ++c) rgba[c] = pixel_channel(p.primary[c], p.secondary[c], separate_specular);
+    rgba[3] = clamp01(p.primary[3]);
   }
 }
 
-// Scales the ambient terms of a batch by the ambient-occlusion factors of its pixels,
+void combine(const ShadeScratch& k, int n, bool separate_specular, RenderOutput output,
+             const std::uint16_t* pixel, float (*color)[4]) {
+  if (output == RenderOutput::kAmbient || output == RenderOutput::kDiffuse || output == RenderOutput::kSpecular)
+    combine_points(k, n, false, output, pixel, color);
+  else if (separate_specular)
+    combine_points(k, n, true, RenderOutput::kColor, pixel, color);
+  else
+    combine_points(k, n, false, RenderOutput::kColor, pixel, color);
+}
+
+// Scales the ambient terms of a packet by the ambient-occlusion factors of its pixels,
 // leaving emission (the material's, or the colour's under GL_EMISSION colour material)
 // as it is.
 void occlude_ambient(const TileJob& job, int x0, int y0, const Material& material, ColorMaterial cm, int n,
@@ -766,35 +694,21 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
   auto flush = [&] {
     if (batch == 0) return;
     const TileState& s = job.states[batch_state];
-    ShadePoints pts;
-    pts.px = k.px;
-    pts.py = k.py;
-    pts.pz = k.pz;
-    pts.nx = k.nx;
-    pts.ny = k.ny;
-    pts.nz = k.nz;
-    for (int c = 0; c < 4; ++c) pts.color[c] = k.col[c];
-    pts.count = batch;
-    ShadeTerms terms;
-    for (int c = 0; c < 3; ++c) {
-      terms.ambient[c] = k.amb[c];
-      terms.diffuse[c] = k.dif[c];
-      terms.specular[c] = k.spe[c];
-    }
-    terms.alpha = k.alpha;
+    ShadePoints pts = points_of(k, batch);
     const Material& material = batch_back ? s.back : s.front;
     const ColorMaterial cm = batch_back ? s.color_material_back : s.color_material_front;
     if (s.shadows) pts.visibility = shadow_factors(*s.shadows, k, batch);
-    shade_or_hook(s.shader, *s.lighting, material, cm, pts, terms);
+    shade_or_hook(s.shader, *s.lighting, material, cm, pts, terms_of(k));
     if (job.ambient_occlusion && !s.shader) occlude_ambient(job, x0, y0, material, cm, batch, ts.batch_pixel, k);
     if (s.textures && job.output == RenderOutput::kColor) {
       // Primary colour into amb (and alpha), the colour added after texturing into spe.
-      for (int c = 0; c < 3; ++c)
-        for (int i = 0; i < batch; ++i) {
-          const float primary = k.amb[c][i] + k.dif[c][i];
-          k.amb[c][i] = s.separate_specular ? primary : primary + k.spe[c][i];
-          k.spe[c][i] = s.separate_specular ? k.spe[c][i] : 0.0f;
+      for (int i = 0; i < batch; ++i) {
+        const PointColors p = point_colors(k, i, s.separate_specular, job.output);
+        for (int c = 0; c < 3; ++c) {
+          k.amb[c][i] = p.primary[c];
+          k.spe[c][i] = p.secondary[c];
         }
+      }
       float* prim[4] = {k.amb[0], k.amb[1], k.amb[2], k.alpha};
       float* spec[3] = {k.spe[0], k.spe[1], k.spe[2]};
       texture_fragments(*s.textures, material.emission, batch, prim, spec, k.u, k.v, k.dudx, k.dvdx, k.dudy,
