@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "core/clamp.hpp"
 #include "softlight/error.hpp"
 
 namespace softlight {
@@ -51,9 +52,7 @@ float srgb_decode(float e) {
 }
 
 std::uint8_t to_unorm8(float v) {
-  if (!(v > 0.0f)) return 0;  // also maps NaN to 0
-  if (v >= 1.0f) return 255;
-  return static_cast<std::uint8_t>(v * 255.0f + 0.5f);
+  return unorm8(v);
 }
 
 Image convert(const Image& src, PixelFormat format, Gamma gamma) {

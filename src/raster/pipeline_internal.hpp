@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "core/clamp.hpp"
 #include "lighting/lighting.hpp"
 #include "raster/frame.hpp"
 #include "raster/pipeline.hpp"
@@ -146,9 +147,6 @@ struct ShadeScratch {
   std::vector<const float*> visibility_of;
 };
 
-// A colour channel clamped to [0, 1]; NaN becomes 0.
-[[gnu::always_inline]] static inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
-
 // Where a target format keeps a pixel: bpp bytes; channel k of an 8-bit format in byte
 // order[k] (order[3] < 0: no alpha); the float format as four floats, RGBA.
 struct PixelLayout {
@@ -182,10 +180,6 @@ template <class Fn>
   }
 }
 
-// round(clamp(v) * 255), branch-free for the vectorizer (NaN maps to 0).
-[[gnu::always_inline]] static inline std::uint8_t unorm8(float v) {
-  return static_cast<std::uint8_t>(static_cast<int>(clamp01(v) * 255.0f + 0.5f));
-}
 
 // A target's encoding of a linear RGBA colour: the one rule of every path that writes a
 // target (a tile's store, the pixels a later batch wins, a float target encoded at the
@@ -260,7 +254,7 @@ struct TileScratch {
   std::uint32_t id[kTilePixels];
   float color[kTilePixels][4];
   ShadeScratch shade;
-  std::uint16_t batch_pixel[ShadeScratch::kCapacity];
+  std::uint16_t packet_pixel[ShadeScratch::kCapacity];
   // Per triangle of the tile's traversal: whether it won a pixel (run_tile). Room for
   // every record of the frame, provided by the pipeline (plain data here: no library
   // templates are instantiated in the per-ISA kernels).

@@ -385,14 +385,14 @@ void eval_uv(const Planes& p, int a_u, int x0, int y, int n, float* __restrict u
   }
 }
 
-constexpr int kTexBatch = ShadeScratch::kCapacity;
+constexpr int kTexPacket = ShadeScratch::kCapacity;
 
 // Samples one map for n pixels into rgba[4][n].
 void sample_map(const TextureBinding& b, int n, const float* u, const float* v, const float* dudx,
-                const float* dvdx, const float* dudy, const float* dvdy, float (*rgba)[kTexBatch]) {
+                const float* dvdx, const float* dudy, const float* dvdy, float (*rgba)[kTexPacket]) {
   // Lambda picks the level, and without mipmaps still decides between the
   // magnification and minification filters.
-  float lod[kTexBatch];
+  float lod[kTexPacket];
   b.texture->lod(n, dudx, dvdx, dudy, dvdy, b.lod_bias, lod);
   b.texture->sample(b.sampler, n, u, v, lod, TexelBatch{rgba[0], rgba[1], rgba[2], rgba[3]});
 }
@@ -405,7 +405,7 @@ void sample_map(const TextureBinding& b, int n, const float* u, const float* v, 
 void texture_fragments(const DrawTextures& t, Vec3 emission, int n, float* const* prim, float* const* spec,
                        const float* u, const float* v, const float* dudx, const float* dvdx, const float* dudy,
                        const float* dvdy, const std::uint16_t* pixel, float (*out)[4]) {
-  float tex[4][kTexBatch];
+  float tex[4][kTexPacket];
   if (t.emission.on()) {
     sample_map(t.emission, n, u, v, dudx, dvdx, dudy, dvdy, tex);
     const float e[3] = {emission.x, emission.y, emission.z};
@@ -452,8 +452,8 @@ void texture_fragments(const DrawTextures& t, Vec3 emission, int n, float* const
 void perturb_normals(const DrawTextures& t, int n, float* nx, float* ny, float* nz, const float* tx,
                      const float* ty, const float* tz, const float* tw, const float* u, const float* v,
                      const float* dudx, const float* dvdx, const float* dudy, const float* dvdy) {
-  float ts[3][kTexBatch];
-  float tex[4][kTexBatch];
+  float ts[3][kTexPacket];
+  float tex[4][kTexPacket];
   for (int j = 0; j < n; ++j) ts[0][j] = 0.0f, ts[1][j] = 0.0f, ts[2][j] = 1.0f;
   if (t.normal.on()) {
     sample_map(t.normal, n, u, v, dudx, dvdx, dudy, dvdy, tex);
@@ -464,7 +464,7 @@ void perturb_normals(const DrawTextures& t, int n, float* nx, float* ny, float* 
     // Central differences of the height one texel of level 0 apart, in texel units.
     const float du = 1.0f / static_cast<float>(t.bump.texture->width());
     const float dv = 1.0f / static_cast<float>(t.bump.texture->height());
-    float uu[kTexBatch], vv[kTexBatch], h[4][kTexBatch];
+    float uu[kTexPacket], vv[kTexPacket], h[4][kTexPacket];
     const float offsets[4][2] = {{du, 0}, {-du, 0}, {0, dv}, {0, -dv}};
     for (int k = 0; k < 4; ++k) {
       for (int j = 0; j < n; ++j) uu[j] = u[j] + offsets[k][0], vv[j] = v[j] + offsets[k][1];
@@ -685,24 +685,24 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
   }
 
   // Shading: each visible pixel once, a run of same-triangle pixels in a row at a time.
-  // Per-pixel lighting is batched by state and side.
+  // Per-pixel lighting runs in packets of one state and side.
   ShadeScratch& k = ts.shade;
   const Layouts& lay = layouts();
-  int batch = 0;
-  std::uint32_t batch_state = 0;
-  bool batch_back = false;
+  int packet = 0;
+  std::uint32_t packet_state = 0;
+  bool packet_back = false;
   auto flush = [&] {
-    if (batch == 0) return;
-    const TileState& s = job.states[batch_state];
-    ShadePoints pts = points_of(k, batch);
-    const Material& material = batch_back ? s.back : s.front;
-    const ColorMaterial cm = batch_back ? s.color_material_back : s.color_material_front;
-    if (s.shadows) pts.visibility = shadow_factors(*s.shadows, k, batch);
+    if (packet == 0) return;
+    const TileState& s = job.states[packet_state];
+    ShadePoints pts = points_of(k, packet);
+    const Material& material = packet_back ? s.back : s.front;
+    const ColorMaterial cm = packet_back ? s.color_material_back : s.color_material_front;
+    if (s.shadows) pts.visibility = shadow_factors(*s.shadows, k, packet);
     shade_or_hook(s.shader, *s.lighting, material, cm, pts, terms_of(k));
-    if (job.ambient_occlusion && !s.shader) occlude_ambient(job, x0, y0, material, cm, batch, ts.batch_pixel, k);
+    if (job.ambient_occlusion && !s.shader) occlude_ambient(job, x0, y0, material, cm, packet, ts.packet_pixel, k);
     if (s.textures && job.output == RenderOutput::kColor) {
       // Primary colour into amb (and alpha), the colour added after texturing into spe.
-      for (int i = 0; i < batch; ++i) {
+      for (int i = 0; i < packet; ++i) {
         const PointColors p = point_colors(k, i, s.separate_specular, job.output);
         for (int c = 0; c < 3; ++c) {
           k.amb[c][i] = p.primary[c];
@@ -711,12 +711,12 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
       }
       float* prim[4] = {k.amb[0], k.amb[1], k.amb[2], k.alpha};
       float* spec[3] = {k.spe[0], k.spe[1], k.spe[2]};
-      texture_fragments(*s.textures, material.emission, batch, prim, spec, k.u, k.v, k.dudx, k.dvdx, k.dudy,
-                        k.dvdy, ts.batch_pixel, ts.color);
+      texture_fragments(*s.textures, material.emission, packet, prim, spec, k.u, k.v, k.dudx, k.dvdx, k.dudy,
+                        k.dvdy, ts.packet_pixel, ts.color);
     } else {
-      combine(k, batch, s.separate_specular, job.output, ts.batch_pixel, ts.color);
+      combine(k, packet, s.separate_specular, job.output, ts.packet_pixel, ts.color);
     }
-    batch = 0;
+    packet = 0;
   };
 
   Planes planes;
@@ -866,33 +866,33 @@ void run_tile(const TileJob& job, int tile, TileScratch& ts) {
           float tangent[4][kMaxTileSize];
           int done = 0;
           while (done < n) {
-            if (batch > 0 &&
-                (batch_state != state_index || batch_back != back || batch == ShadeScratch::kCapacity))
+            if (packet > 0 &&
+                (packet_state != state_index || packet_back != back || packet == ShadeScratch::kCapacity))
               flush();
-            batch_state = state_index;
-            batch_back = back;
-            const int m = std::min(n - done, ShadeScratch::kCapacity - batch);
-            float* dst[16] = {k.px + batch,     k.py + batch,     k.pz + batch,     k.nx + batch,
-                              k.ny + batch,     k.nz + batch,     k.col[0] + batch, k.col[1] + batch,
-                              k.col[2] + batch, k.col[3] + batch, k.u + batch,      k.v + batch,
+            packet_state = state_index;
+            packet_back = back;
+            const int m = std::min(n - done, ShadeScratch::kCapacity - packet);
+            float* dst[16] = {k.px + packet,     k.py + packet,     k.pz + packet,     k.nx + packet,
+                              k.ny + packet,     k.nz + packet,     k.col[0] + packet, k.col[1] + packet,
+                              k.col[2] + packet, k.col[3] + packet, k.u + packet,      k.v + packet,
                               tangent[0],       tangent[1],       tangent[2],       tangent[3]};
             eval_planes(planes, start + done + bx, py + by, m, dst);
             const float sign = back ? -1.0f : 1.0f;
-            float* __restrict nxp = k.nx + batch;
-            float* __restrict nyp = k.ny + batch;
-            float* __restrict nzp = k.nz + batch;
+            float* __restrict nxp = k.nx + packet;
+            float* __restrict nyp = k.ny + packet;
+            float* __restrict nzp = k.nz + packet;
             for (int j = 0; j < m; ++j) unit_or_zero(nxp[j], nyp[j], nzp[j], sign);
             if (maps) {
-              eval_uv(planes, 10, start + done + bx, py + by, m, k.u + batch, k.v + batch, k.dudx + batch,
-                      k.dvdx + batch, k.dudy + batch, k.dvdy + batch);
+              eval_uv(planes, 10, start + done + bx, py + by, m, k.u + packet, k.v + packet, k.dudx + packet,
+                      k.dvdx + packet, k.dudy + packet, k.dvdy + packet);
               if (bumps)
                 perturb_normals(*s.textures, m, nxp, nyp, nzp, tangent[0], tangent[1], tangent[2], tangent[3],
-                                k.u + batch, k.v + batch, k.dudx + batch, k.dvdx + batch, k.dudy + batch,
-                                k.dvdy + batch);
+                                k.u + packet, k.v + packet, k.dudx + packet, k.dvdx + packet, k.dudy + packet,
+                                k.dvdy + packet);
             }
             for (int j = 0; j < m; ++j)
-              ts.batch_pixel[batch + j] = static_cast<std::uint16_t>(i0 + start + done + j);
-            batch += m;
+              ts.packet_pixel[packet + j] = static_cast<std::uint16_t>(i0 + start + done + j);
+            packet += m;
             done += m;
           }
         }

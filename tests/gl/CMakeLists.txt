@@ -20,3 +20,14 @@ target_link_libraries(gl_errors_test PRIVATE softlight::gl)
 # Internals of the GL front end that no entry point shows, linked from its objects.
 softlight_test(gl_internal_test gl retained_merge_test.cpp)
 target_sources(gl_internal_test PRIVATE $<TARGET_OBJECTS:softlight_layer_gl>)
+
+# A SOFTLIGHT_ISA the CPU cannot run (docs/performance.md) makes contexts fail, with
+# the reason on standard error: once checked by the exit status, once by the message.
+add_executable(gl_isa_refused isa_refused.c)
+target_link_libraries(gl_isa_refused PRIVATE softlight::gl)
+add_test(NAME gl.isa_refused.no_context COMMAND gl_isa_refused)
+add_test(NAME gl.isa_refused.says_why COMMAND gl_isa_refused)
+set_tests_properties(gl.isa_refused.no_context gl.isa_refused.says_why PROPERTIES
+  LABELS gl ENVIRONMENT "SOFTLIGHT_ISA=sse9")
+set_tests_properties(gl.isa_refused.says_why PROPERTIES
+  PASS_REGULAR_EXPRESSION "softlight-gl: [^\n]*SOFTLIGHT_ISA")

@@ -13,7 +13,7 @@
 
 #include "core/cpu.hpp"
 #include "robustness/child.hpp"
-#include "softlight/demo.hpp"
+#include "tools/demo.hpp"
 #include "softlight/png.hpp"
 
 namespace {
