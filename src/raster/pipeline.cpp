@@ -50,10 +50,20 @@ bool needs_vertex_lighting(const DrawState& s, Primitive p) {
          (s.shading == ShadingMode::kGouraud || (s.shading == ShadingMode::kFlat && flat_at_vertex(s, p)));
 }
 
+// Shades the n points of `k` (positions, normals and colours filled) as side `side` of
+// the state (0 front, 1 back): its material and colour material, its shadows and its
+// shader.
+void shade_side(const DrawState& s, int side, ShadeScratch& k, int n) {
+  const Material& material = side == 0 ? s.front : s.back;
+  ShadePoints points = points_of(k, n);
+  if (s.shadows && !s.shader) points.visibility = shadow_factors(*s.shadows, k, n);
+  shade_or_hook(s.shader.get(), s.lighting_model(), material, side == 0 ? s.color_material : s.back_color(), points,
+                terms_of(k));
+}
+
 // Lights vertices [begin, end) of `out` (positions and normals already filled).
 void light_vertices(const DrawState& s, RenderOutput output, VertexOut* out, int count, ShadeScratch& k) {
   for (int side = 0; side < (s.two_sided ? 2 : 1); ++side) {
-    const Material& material = side == 0 ? s.front : s.back;
     const float sign = side == 0 ? 1.0f : -1.0f;
     for (int base = 0; base < count; base += ShadeScratch::kCapacity) {
       int n = std::min(ShadeScratch::kCapacity, count - base);
@@ -67,10 +77,7 @@ void light_vertices(const DrawState& s, RenderOutput output, VertexOut* out, int
         k.nz[i] = sign * v.normal[2];
         for (int c = 0; c < 4; ++c) k.col[c][i] = v.color[c];
       }
-      ShadePoints points = points_of(k, n);
-      if (s.shadows && !s.shader) points.visibility = shadow_factors(*s.shadows, k, n);
-      shade_or_hook(s.shader.get(), s.lighting_model(), material, side == 0 ? s.color_material : s.back_color(), points,
-                    terms_of(k));
+      shade_side(s, side, k, n);
       for (int i = 0; i < n; ++i) {
         VertexOut& v = out[base + i];
         if (side == 0)
@@ -450,7 +457,6 @@ void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, cons
     return;
   }
   for (int side = 0; side < (s.two_sided ? 2 : 1); ++side) {
-    const Material& material = side == 0 ? s.front : s.back;
     for (int base = 0; base < count; base += ShadeScratch::kCapacity) {
       int n = std::min(ShadeScratch::kCapacity, count - base);
       for (int i = 0; i < n; ++i) {
@@ -476,10 +482,7 @@ void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, cons
         k.nz[i] = normal.z;
         for (int c = 0; c < 4; ++c) k.col[c][i] = (v0.color[c] + v1.color[c] + v2.color[c]) * (1.0f / 3.0f);
       }
-      ShadePoints points = points_of(k, n);
-      if (s.shadows && !s.shader) points.visibility = shadow_factors(*s.shadows, k, n);
-      shade_or_hook(s.shader.get(), s.lighting_model(), material, side == 0 ? s.color_material : s.back_color(), points,
-                    terms_of(k));
+      shade_side(s, side, k, n);
       for (int i = 0; i < n; ++i) {
         FlatColors& f = out[base + i];
         if (side == 0)
