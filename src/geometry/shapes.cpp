@@ -63,6 +63,16 @@ struct CosSin {
   double c = 1, s = 0;
 };
 
+// The arguments of a shape round the y axis (cylinder, cone): positive finite radius
+// and height, at least 3 segments, and `vertex_count` within the vertex budget.
+void require_round_shape(const char* function, float radius, float height, int segments,
+                         std::int64_t vertex_count) {
+  require_size(function, "radius", radius);
+  require_size(function, "height", height);
+  require_count(function, "segments", segments, 3);
+  require_vertex_budget(function, "segments " + std::to_string(segments), vertex_count);
+}
+
 // cos and sin of the angle 2 pi k / n. k == n gives exactly the k == 0 values, so the
 // two vertices of a seam coincide bit for bit.
 CosSin circle_point(std::int64_t k, std::int64_t n) {
@@ -278,13 +288,9 @@ Mesh make_cube(float size) {
 // `segments` rim vertices each, flat normals, texcoords by planar projection (seen
 // from outside, u runs along +x). Vertices: 4 * segments + 4; triangles: 4 * segments.
 Mesh make_cylinder(float radius, float height, int segments) {
-  constexpr const char* kFn = "make_cylinder";
-  require_size(kFn, "radius", radius);
-  require_size(kFn, "height", height);
-  require_count(kFn, "segments", segments, 3);
   const std::int64_t seg = segments;
   const std::int64_t vertex_count = 4 * seg + 4;
-  require_vertex_budget(kFn, "segments " + std::to_string(segments), vertex_count);
+  require_round_shape("make_cylinder", radius, height, segments, vertex_count);
 
   MeshBuilder b(vertex_count, 4 * seg);
   const double r = radius, y_top = 0.5 * static_cast<double>(height), y_bottom = -y_top;
@@ -319,13 +325,9 @@ Mesh make_cylinder(float radius, float height, int segments) {
 // Base cap: centre and `segments` rim vertices, normal -y.
 // Vertices: 3 * segments + 2; triangles: 2 * segments.
 Mesh make_cone(float radius, float height, int segments) {
-  constexpr const char* kFn = "make_cone";
-  require_size(kFn, "radius", radius);
-  require_size(kFn, "height", height);
-  require_count(kFn, "segments", segments, 3);
   const std::int64_t seg = segments;
   const std::int64_t vertex_count = 3 * seg + 2;
-  require_vertex_budget(kFn, "segments " + std::to_string(segments), vertex_count);
+  require_round_shape("make_cone", radius, height, segments, vertex_count);
 
   MeshBuilder b(vertex_count, 2 * seg);
   const double r = radius, h = height, y_apex = 0.5 * h, y_base = -y_apex;
