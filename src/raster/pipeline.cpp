@@ -80,10 +80,8 @@ void light_vertices(const DrawState& s, RenderOutput output, VertexOut* out, int
       shade_side(s, side, k, n);
       for (int i = 0; i < n; ++i) {
         VertexOut& v = out[base + i];
-        if (side == 0)
-          vertex_colors(k, i, s.separate_specular, output, v.lit, v.lit_spec);
-        else
-          vertex_colors(k, i, s.separate_specular, output, v.back_lit, v.back_lit_spec);
+        vertex_colors(k, i, s.separate_specular, output, side == 0 ? v.lit : v.back_lit,
+                      side == 0 ? v.lit_spec : v.back_lit_spec);
       }
     }
   }
@@ -485,10 +483,8 @@ void flat_colors(const DrawState& s, RenderOutput output, const Draw& draw, cons
       shade_side(s, side, k, n);
       for (int i = 0; i < n; ++i) {
         FlatColors& f = out[base + i];
-        if (side == 0)
-          vertex_colors(k, i, s.separate_specular, output, f.front, f.front_spec);
-        else
-          vertex_colors(k, i, s.separate_specular, output, f.back, f.back_spec);
+        vertex_colors(k, i, s.separate_specular, output, side == 0 ? f.front : f.back,
+                      side == 0 ? f.front_spec : f.back_spec);
       }
     }
   }
