@@ -215,36 +215,13 @@ void pixel_store(Context& c, GLenum pname, GLint value) {
 
 // The colour of window pixel (x, y) (y up) as floats.
 void read_color(const Context& c, const ColorTarget& t, int x, int y, float* rgba) {
-  const std::uint8_t* row = t.data + t.row_stride * (c.height - 1 - y);
-  auto u = [](std::uint8_t v) { return v / 255.0f; };
-  switch (t.format) {
-    case TargetFormat::kRgba8: {
-      const std::uint8_t* p = row + 4 * x;
-      rgba[0] = u(p[0]), rgba[1] = u(p[1]), rgba[2] = u(p[2]), rgba[3] = u(p[3]);
-      break;
-    }
-    case TargetFormat::kBgra8: {
-      const std::uint8_t* p = row + 4 * x;
-      rgba[0] = u(p[2]), rgba[1] = u(p[1]), rgba[2] = u(p[0]), rgba[3] = u(p[3]);
-      break;
-    }
-    case TargetFormat::kArgb8: {
-      const std::uint8_t* p = row + 4 * x;
-      rgba[0] = u(p[1]), rgba[1] = u(p[2]), rgba[2] = u(p[3]), rgba[3] = u(p[0]);
-      break;
-    }
-    case TargetFormat::kRgb8: {
-      const std::uint8_t* p = row + 3 * x;
-      rgba[0] = u(p[0]), rgba[1] = u(p[1]), rgba[2] = u(p[2]), rgba[3] = 1.0f;
-      break;
-    }
-    case TargetFormat::kBgr8: {
-      const std::uint8_t* p = row + 3 * x;
-      rgba[0] = u(p[2]), rgba[1] = u(p[1]), rgba[2] = u(p[0]), rgba[3] = 1.0f;
-      break;
-    }
-    case TargetFormat::kRgba32f: std::memcpy(rgba, row + 16 * x, 16); break;
+  const PixelLayout layout = layout_of(t.format);
+  const std::uint8_t* p = t.data + t.row_stride * (c.height - 1 - y) + layout.bpp * x;
+  if (t.format == TargetFormat::kRgba32f) {
+    std::memcpy(rgba, p, 16);
+    return;
   }
+  for (int k = 0; k < 4; ++k) rgba[k] = layout.order[k] < 0 ? 1.0f : p[layout.order[k]] / 255.0f;
 }
 
 }  // namespace

@@ -220,6 +220,27 @@ struct Frame {
 // Pixel layouts the pipeline can write (OSMesa's formats among them).
 enum class TargetFormat { kRgba8, kBgra8, kArgb8, kRgb8, kBgr8, kRgba32f };
 
+// Where a target format keeps a pixel: bpp bytes; channel k of an 8-bit format in byte
+// order[k] (order[3] < 0: no alpha); the float format as four floats, RGBA. The one
+// table of the tile stage's stores and the GL layer's reads. layout_of is static: the
+// per-ISA kernels use it (the rule at the top of raster/pipeline_internal.hpp).
+struct PixelLayout {
+  int bpp;
+  int order[4];
+};
+
+static constexpr PixelLayout layout_of(TargetFormat f) {
+  switch (f) {
+    case TargetFormat::kRgba8: return {4, {0, 1, 2, 3}};
+    case TargetFormat::kBgra8: return {4, {2, 1, 0, 3}};
+    case TargetFormat::kArgb8: return {4, {1, 2, 3, 0}};
+    case TargetFormat::kRgb8: return {3, {0, 1, 2, -1}};
+    case TargetFormat::kBgr8: return {3, {2, 1, 0, -1}};
+    case TargetFormat::kRgba32f: break;
+  }
+  return {16, {0, 1, 2, 3}};
+}
+
 // Where a frame's colours go. Row 0 of `data` is the top of the picture; a bottom-up
 // buffer passes its last row and a negative stride.
 struct ColorTarget {

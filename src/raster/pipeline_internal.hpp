@@ -147,25 +147,6 @@ struct ShadeScratch {
   std::vector<const float*> visibility_of;
 };
 
-// Where a target format keeps a pixel: bpp bytes; channel k of an 8-bit format in byte
-// order[k] (order[3] < 0: no alpha); the float format as four floats, RGBA.
-struct PixelLayout {
-  int bpp;
-  int order[4];
-};
-
-static constexpr PixelLayout layout_of(TargetFormat f) {
-  switch (f) {
-    case TargetFormat::kRgba8: return {4, {0, 1, 2, 3}};
-    case TargetFormat::kBgra8: return {4, {2, 1, 0, 3}};
-    case TargetFormat::kArgb8: return {4, {1, 2, 3, 0}};
-    case TargetFormat::kRgb8: return {3, {0, 1, 2, -1}};
-    case TargetFormat::kBgr8: return {3, {2, 1, 0, -1}};
-    case TargetFormat::kRgba32f: break;
-  }
-  return {16, {0, 1, 2, 3}};
-}
-
 // fn(std::integral_constant<TargetFormat, f>{}): code for a target format chosen once
 // (per row or tile), not per pixel.
 template <class Fn>
