@@ -27,8 +27,9 @@ namespace softlight::gl {
 // Implementation limits (GL_MAX_* queries).
 constexpr int kMaxLights = 8;
 constexpr int kModelviewStackDepth = 32;
-constexpr int kProjectionStackDepth = 2;
-constexpr int kTextureStackDepth = 2;
+// Mesa's depths, which programs written against it rely on (GL's minimum is 2).
+constexpr int kProjectionStackDepth = 32;
+constexpr int kTextureStackDepth = 10;
 constexpr int kMaxListNesting = 64;
 constexpr int kMaxViewportSide = kMaxImageSide;
 // Display lists of one context (or of contexts sharing lists) may hold this many

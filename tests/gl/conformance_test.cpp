@@ -6,6 +6,7 @@
 #include <cstring>
 #include <functional>
 #include <string>
+#include <tuple>
 
 #include "gl/gl_fixture.hpp"
 
@@ -132,8 +133,8 @@ TEST(GlDefaults, ImplementationLimits) {
   EXPECT_EQ(get_int(GL_MAX_LIGHTS), 8);
   EXPECT_EQ(get_int(GL_MAX_LIST_NESTING), 64);
   EXPECT_EQ(get_int(GL_MAX_MODELVIEW_STACK_DEPTH), 32);
-  EXPECT_EQ(get_int(GL_MAX_PROJECTION_STACK_DEPTH), 2);
-  EXPECT_EQ(get_int(GL_MAX_TEXTURE_STACK_DEPTH), 2);
+  EXPECT_EQ(get_int(GL_MAX_PROJECTION_STACK_DEPTH), 32);
+  EXPECT_EQ(get_int(GL_MAX_TEXTURE_STACK_DEPTH), 10);
   GLint dims[2];
   glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
   EXPECT_EQ(dims[0], 16384);
@@ -392,20 +393,27 @@ TEST(GlErrors, StackOverflowAtTheStackDepths) {
   glPushMatrix();
   EXPECT_EQ(glGetError(), GLenum(GL_STACK_OVERFLOW));
   EXPECT_EQ(get_int(GL_MODELVIEW_STACK_DEPTH), 32);
-  glMatrixMode(GL_PROJECTION);
-  glPushMatrix();
-  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-  glPushMatrix();
-  EXPECT_EQ(glGetError(), GLenum(GL_STACK_OVERFLOW));
-  EXPECT_EQ(get_int(GL_PROJECTION_STACK_DEPTH), 2);
-  glPopMatrix();
-  glPopMatrix();
-  EXPECT_EQ(glGetError(), GLenum(GL_STACK_UNDERFLOW));
-  glMatrixMode(GL_TEXTURE);
-  glPushMatrix();
-  glPushMatrix();
-  EXPECT_EQ(glGetError(), GLenum(GL_STACK_OVERFLOW));
-  EXPECT_EQ(get_int(GL_TEXTURE_STACK_DEPTH), 2);
+  // Mesa's depths: 32 projection and 10 texture matrices; one more push overflows and
+  // leaves the stack and its top as they were.
+  for (auto [mode, depth_query, depth] : {std::tuple{GLenum(GL_PROJECTION), GLenum(GL_PROJECTION_STACK_DEPTH), 32},
+                                          std::tuple{GLenum(GL_TEXTURE), GLenum(GL_TEXTURE_STACK_DEPTH), 10}}) {
+    glMatrixMode(mode);
+    for (int i = 1; i < depth; ++i) glPushMatrix();
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    EXPECT_EQ(get_int(depth_query), depth);
+    glTranslatef(1, 2, 3);
+    const GLenum matrix = mode == GL_PROJECTION ? GL_PROJECTION_MATRIX : GL_TEXTURE_MATRIX;
+    const V top = get_floats(matrix, 16);
+    glPushMatrix();
+    EXPECT_EQ(glGetError(), GLenum(GL_STACK_OVERFLOW));
+    EXPECT_EQ(get_int(depth_query), depth);
+    EXPECT_EQ(get_floats(matrix, 16), top);
+    for (int i = 1; i < depth; ++i) glPopMatrix();
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    glPopMatrix();
+    EXPECT_EQ(glGetError(), GLenum(GL_STACK_UNDERFLOW));
+    EXPECT_EQ(get_int(depth_query), 1);
+  }
 }
 
 TEST(GlErrors, FirstErrorWinsAndGetErrorClearsIt) {
