@@ -448,6 +448,34 @@ typedef double GLclampd;
 #define GL_STACK_UNDERFLOW                       0x0504
 #define GL_OUT_OF_MEMORY                         0x0505
 
+/* Interleaved arrays (glInterleavedArrays formats) */
+#define GL_V2F                                   0x2A20
+#define GL_V3F                                   0x2A21
+#define GL_C4UB_V2F                              0x2A22
+#define GL_C4UB_V3F                              0x2A23
+#define GL_C3F_V3F                               0x2A24
+#define GL_N3F_V3F                               0x2A25
+#define GL_C4F_N3F_V3F                           0x2A26
+#define GL_T2F_V3F                               0x2A27
+#define GL_T4F_V4F                               0x2A28
+#define GL_T2F_C4UB_V3F                          0x2A29
+#define GL_T2F_C3F_V3F                           0x2A2A
+#define GL_T2F_N3F_V3F                           0x2A2B
+#define GL_T2F_C4F_N3F_V3F                       0x2A2C
+#define GL_T4F_C4F_N3F_V4F                       0x2A2D
+
+/* Index and edge-flag arrays */
+#define GL_INDEX_ARRAY_TYPE                      0x8085
+#define GL_INDEX_ARRAY_STRIDE                    0x8086
+#define GL_INDEX_ARRAY_POINTER                   0x8091
+#define GL_EDGE_FLAG_ARRAY_STRIDE                0x808C
+#define GL_EDGE_FLAG_ARRAY_POINTER               0x8093
+
+/* glPush/PopClientAttrib bits */
+#define GL_CLIENT_PIXEL_STORE_BIT                0x00000001
+#define GL_CLIENT_VERTEX_ARRAY_BIT               0x00000002
+#define GL_CLIENT_ALL_ATTRIB_BITS                0xFFFFFFFF
+
 /* glPush/PopAttrib bits */
 #define GL_CURRENT_BIT                           0x00000001
 #define GL_POINT_BIT                             0x00000002
@@ -695,6 +723,35 @@ GLAPI void GLAPIENTRY glTexEnviv(GLenum target, GLenum pname, const GLint *param
 GLAPI void GLAPIENTRY glTexEnvfv(GLenum target, GLenum pname, const GLfloat *params);
 GLAPI void GLAPIENTRY glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
 GLAPI void GLAPIENTRY glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params);
+GLAPI void GLAPIENTRY glIndexs(GLshort index);
+GLAPI void GLAPIENTRY glIndexsv(const GLshort *index);
+GLAPI void GLAPIENTRY glIndexi(GLint index);
+GLAPI void GLAPIENTRY glIndexiv(const GLint *index);
+GLAPI void GLAPIENTRY glIndexf(GLfloat index);
+GLAPI void GLAPIENTRY glIndexfv(const GLfloat *index);
+GLAPI void GLAPIENTRY glIndexd(GLdouble index);
+GLAPI void GLAPIENTRY glIndexdv(const GLdouble *index);
+GLAPI void GLAPIENTRY glIndexub(GLubyte index);
+GLAPI void GLAPIENTRY glIndexubv(const GLubyte *index);
+GLAPI void GLAPIENTRY glEdgeFlag(GLboolean flag);
+GLAPI void GLAPIENTRY glEdgeFlagv(const GLboolean *flag);
+GLAPI void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const GLvoid *pointer);
+GLAPI void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid *pointer);
+GLAPI void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer);
+GLAPI void GLAPIENTRY glRects(GLshort x1, GLshort y1, GLshort x2, GLshort y2);
+GLAPI void GLAPIENTRY glRectsv(const GLshort *v1, const GLshort *v2);
+GLAPI void GLAPIENTRY glRecti(GLint x1, GLint y1, GLint x2, GLint y2);
+GLAPI void GLAPIENTRY glRectiv(const GLint *v1, const GLint *v2);
+GLAPI void GLAPIENTRY glRectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2);
+GLAPI void GLAPIENTRY glRectfv(const GLfloat *v1, const GLfloat *v2);
+GLAPI void GLAPIENTRY glRectd(GLdouble x1, GLdouble y1, GLdouble x2, GLdouble y2);
+GLAPI void GLAPIENTRY glRectdv(const GLdouble *v1, const GLdouble *v2);
+GLAPI void GLAPIENTRY glClearIndex(GLfloat index);
+GLAPI void GLAPIENTRY glIndexMask(GLuint mask);
+GLAPI void GLAPIENTRY glPushAttrib(GLbitfield mask);
+GLAPI void GLAPIENTRY glPopAttrib(void);
+GLAPI void GLAPIENTRY glPushClientAttrib(GLbitfield mask);
+GLAPI void GLAPIENTRY glPopClientAttrib(void);
 GLAPI void GLAPIENTRY glFlush(void);
 GLAPI void GLAPIENTRY glFinish(void);
 

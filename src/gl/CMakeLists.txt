@@ -2,6 +2,7 @@
 # and linked into libsoftlight-gl here and, by the packaging, into a library with
 # Mesa's soname libOSMesa.so.8; both export only gl*, glu* and OSMesa* symbols.
 softlight_layer(gl
+  attrib.cpp
   dispatch.cpp
   flush.cpp
   get.cpp

@@ -14,7 +14,7 @@
 namespace softlight::gl {
 
 enum class Op : std::uint16_t {
-  kBegin, kEnd, kVertex, kNormal, kColor, kTexCoord, kMaterial, kCallList, kCallLists, kRetained,
+  kBegin, kEnd, kVertex, kNormal, kColor, kTexCoord, kIndex, kEdgeFlag, kMaterial, kCallList, kCallLists, kRetained,
   // Everything from here on is an error between glBegin and glEnd (section 2.6.3).
   kEnable, kDisable, kLight, kLightModel, kColorMaterial, kShadeModel, kHint,
   kMatrixMode, kLoadIdentity, kLoadMatrix, kMultMatrix, kPushMatrix, kPopMatrix,
@@ -22,6 +22,7 @@ enum class Op : std::uint16_t {
   kClearColor, kClearDepth, kClear, kDepthFunc, kDepthMask, kCullFace, kFrontFace,
   kPolygonMode, kPolygonOffset, kScissor, kPointSize, kLineWidth, kListBase,
   kBindTexture, kTexImage2D, kTexSubImage2D, kTexParameter, kTexEnv,
+  kClearIndex, kIndexMask, kPushAttrib, kPopAttrib,
 };
 constexpr bool allowed_in_begin_end(Op op) { return op <= Op::kRetained; }
 
@@ -62,6 +63,13 @@ void vertex(Context& c, Vec4 position);
 void set_normal(Context& c, Vec3 n);
 void set_color(Context& c, Vec4 color);
 void set_texcoord(Context& c, Vec4 t);
+void set_index(Context& c, float index);
+void set_edge_flag(Context& c, bool flag);
+void clear_index(Context& c, float index);
+void index_mask(Context& c, GLuint mask);
+// The attribute stack (attrib.cpp).
+void push_attrib(Context& c, GLbitfield mask);
+void pop_attrib(Context& c);
 void enable(Context& c, GLenum cap, bool on);
 // `vector`: the call was one of the v forms, which accept every parameter.
 void light(Context& c, GLenum light, GLenum pname, const float* v, bool vector);

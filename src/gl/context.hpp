@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <span>
@@ -30,6 +31,10 @@ constexpr int kModelviewStackDepth = 32;
 // Mesa's depths, which programs written against it rely on (GL's minimum is 2).
 constexpr int kProjectionStackDepth = 32;
 constexpr int kTextureStackDepth = 10;
+// glPushAttrib and glPushClientAttrib stacks (GL_MAX_ATTRIB_STACK_DEPTH,
+// GL_MAX_CLIENT_ATTRIB_STACK_DEPTH), as Mesa.
+constexpr int kAttribStackDepth = 16;
+constexpr int kClientAttribStackDepth = 16;
 constexpr int kMaxListNesting = 64;
 constexpr int kMaxViewportSide = kMaxImageSide;
 // Display lists of one context (or of contexts sharing lists) may hold this many
@@ -90,7 +95,8 @@ struct MaterialState {
   float shininess = 0;
 };
 
-// One client-side vertex array (glVertexPointer and friends).
+// One client-side vertex array (glVertexPointer and friends). Index arrays have size
+// 1; edge-flag arrays size 1 and type GL_UNSIGNED_BYTE (a GLboolean each).
 struct ArrayState {
   bool enabled = false;
   GLint size = 4;
@@ -235,6 +241,14 @@ struct PendingDraw {
 
 enum class ColorFormat { kRgba, kBgra, kArgb, kRgb, kBgr };
 
+struct Context;
+// One glPushAttrib or glPushClientAttrib: the state of the groups it saved, as closures
+// that write it back (attrib.cpp), run in reverse order by the pop.
+struct AttribRecord {
+  GLbitfield mask = 0;
+  std::vector<std::function<void(Context&)>> restores;
+};
+
 struct Context {
   explicit Context(ColorFormat format, int depth_bits, int stencil_bits, int accum_bits,
                    std::shared_ptr<ListStore> lists);
@@ -276,6 +290,10 @@ struct Context {
   Vec4 color{1, 1, 1, 1};
   Vec3 normal{0, 0, 1};
   Vec4 texcoord{0, 0, 0, 1};
+  // Colour index and edge flag (GL 1.1 table 6.5). The index is stored as given, as a
+  // float; an RGBA context draws nothing differently for it.
+  float index = 1;
+  bool edge_flag = true;
 
   // ---- lighting (tables 6.9 to 6.11)
   bool lighting = false;
@@ -310,6 +328,10 @@ struct Context {
   bool dither = true;  // accepted, no effect (8-bit output is not dithered)
   Vec4 clear_color{0, 0, 0, 0};
   float clear_depth = 1;
+  // glClearIndex (truncated to an integer, as Mesa stores it) and glIndexMask: kept for
+  // queries and the attribute stack; an RGBA buffer has no index to clear or mask.
+  GLuint clear_index = 0;
+  GLuint index_mask = 0xFFFFFFFFu;
   GLenum hints[6] = {GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE};
 
   // ---- pixel store (table 6.17): pack[] and unpack[] hold swap bytes, lsb first,
@@ -332,18 +354,27 @@ struct Context {
 
   // ---- vertex arrays (table 6.6)
   ArrayState vertex_array, normal_array, color_array, texcoord_array;
+  ArrayState index_array{false, 1, GL_FLOAT, 0, nullptr};
+  ArrayState edge_flag_array{false, 1, GL_UNSIGNED_BYTE, 0, nullptr};
   // The client array a GL name stands for (GL_VERTEX_ARRAY, GL_NORMAL_ARRAY,
-  // GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY); null for any other name.
+  // GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_INDEX_ARRAY, GL_EDGE_FLAG_ARRAY); null
+  // for any other name.
   ArrayState* client_array(GLenum array) {
     switch (array) {
       case GL_VERTEX_ARRAY: return &vertex_array;
       case GL_NORMAL_ARRAY: return &normal_array;
       case GL_COLOR_ARRAY: return &color_array;
       case GL_TEXTURE_COORD_ARRAY: return &texcoord_array;
+      case GL_INDEX_ARRAY: return &index_array;
+      case GL_EDGE_FLAG_ARRAY: return &edge_flag_array;
       default: return nullptr;
     }
   }
   const ArrayState* client_array(GLenum array) const { return const_cast<Context*>(this)->client_array(array); }
+
+  // ---- attribute stacks (GL 1.1 section 6.1.14): each entry restores the groups it
+  // saved (attrib.cpp).
+  std::vector<AttribRecord> attrib_stack, client_attrib_stack;
 
   // ---- glBegin / glEnd
   bool in_begin_end = false;
@@ -376,6 +407,9 @@ struct Context {
   std::vector<Vec3> normals;
   std::vector<Vec4> colors;
   std::vector<Vec2> texcoords;
+  // Each vertex's edge flag: only glPolygonMode(GL_LINE / GL_POINT) reads them, when
+  // the front end turns polygons into edges and vertices.
+  std::vector<std::uint8_t> edge_flags;
   std::vector<std::uint32_t> indices;
   std::vector<PendingDraw> draws;
   std::size_t retained_vertices = 0;  // of the draws that reference retained geometry

@@ -127,6 +127,7 @@ void Context::discard_issued() {
   normals.clear();
   colors.clear();
   texcoords.clear();
+  edge_flags.clear();
   indices.clear();
   draws.clear();
   retained_vertices = 0;

@@ -95,6 +95,8 @@ bool query(Context& c, GLenum pname, Values& out) {
     case GL_CURRENT_COLOR: out.set_vec4(Kind::kColor, c.color); break;
     case GL_CURRENT_NORMAL: out.set(Kind::kColor, {c.normal.x, c.normal.y, c.normal.z}); break;
     case GL_CURRENT_TEXTURE_COORDS: out.set_vec4(Kind::kFloat, c.texcoord); break;
+    case GL_CURRENT_INDEX: out.set(Kind::kFloat, {c.index}); break;
+    case GL_EDGE_FLAG: out.set(Kind::kBool, {c.edge_flag ? 1.0 : 0.0}); break;
     // Transformation
     case GL_MODELVIEW_MATRIX: out.set_matrix(c.modelview.top()); break;
     case GL_PROJECTION_MATRIX: out.set_matrix(c.projection.top()); break;
@@ -138,6 +140,10 @@ bool query(Context& c, GLenum pname, Values& out) {
     case GL_COLOR_CLEAR_VALUE: out.set_vec4(Kind::kColor, c.clear_color); break;
     case GL_DEPTH_CLEAR_VALUE: out.set(Kind::kColor, {c.clear_depth}); break;
     case GL_COLOR_WRITEMASK: out.set(Kind::kBool, {1, 1, 1, 1}); break;
+    // Mesa returns the unsigned clear index and index mask as signed integers (an
+    // all-ones mask is -1 for every glGet).
+    case GL_INDEX_CLEAR_VALUE: out.set(Kind::kInt, {double(static_cast<GLint>(c.clear_index))}); break;
+    case GL_INDEX_WRITEMASK: out.set(Kind::kInt, {double(static_cast<GLint>(c.index_mask))}); break;
     case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS:
       out.set(Kind::kInt, {double(color_bits(c, pname))});
       break;
@@ -177,6 +183,14 @@ bool query(Context& c, GLenum pname, Values& out) {
     case GL_TEXTURE_COORD_ARRAY_SIZE: out.set(Kind::kInt, {double(c.texcoord_array.size)}); break;
     case GL_TEXTURE_COORD_ARRAY_TYPE: out.set(Kind::kInt, {double(c.texcoord_array.type)}); break;
     case GL_TEXTURE_COORD_ARRAY_STRIDE: out.set(Kind::kInt, {double(c.texcoord_array.stride)}); break;
+    case GL_INDEX_ARRAY_TYPE: out.set(Kind::kInt, {double(c.index_array.type)}); break;
+    case GL_INDEX_ARRAY_STRIDE: out.set(Kind::kInt, {double(c.index_array.stride)}); break;
+    case GL_EDGE_FLAG_ARRAY_STRIDE: out.set(Kind::kInt, {double(c.edge_flag_array.stride)}); break;
+    // Attribute stacks
+    case GL_ATTRIB_STACK_DEPTH: out.set(Kind::kInt, {double(c.attrib_stack.size())}); break;
+    case GL_CLIENT_ATTRIB_STACK_DEPTH: out.set(Kind::kInt, {double(c.client_attrib_stack.size())}); break;
+    case GL_MAX_ATTRIB_STACK_DEPTH: out.set(Kind::kInt, {kAttribStackDepth}); break;
+    case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: out.set(Kind::kInt, {kClientAttribStackDepth}); break;
     // Display lists
     case GL_LIST_BASE: out.set(Kind::kInt, {double(c.list_base)}); break;
     case GL_LIST_INDEX: out.set(Kind::kInt, {list_index}); break;
@@ -305,6 +319,8 @@ void glGetPointerv(Context& c, GLenum pname, GLvoid** params) {
     case GL_NORMAL_ARRAY_POINTER: a = &c.normal_array; break;
     case GL_COLOR_ARRAY_POINTER: a = &c.color_array; break;
     case GL_TEXTURE_COORD_ARRAY_POINTER: a = &c.texcoord_array; break;
+    case GL_INDEX_ARRAY_POINTER: a = &c.index_array; break;
+    case GL_EDGE_FLAG_ARRAY_POINTER: a = &c.edge_flag_array; break;
     default: return c.set_error(GL_INVALID_ENUM);
   }
   if (params) *params = const_cast<void*>(a->pointer);

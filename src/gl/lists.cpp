@@ -208,6 +208,12 @@ void execute(Context& c, const DisplayList& list) {
       case Op::kNormal: set_normal(c, {f(0), f(1), f(2)}); break;
       case Op::kColor: set_color(c, {f(0), f(1), f(2), f(3)}); break;
       case Op::kTexCoord: set_texcoord(c, {f(0), f(1), f(2), f(3)}); break;
+      case Op::kIndex: set_index(c, f(0)); break;
+      case Op::kEdgeFlag: set_edge_flag(c, a[0] != 0); break;
+      case Op::kClearIndex: clear_index(c, f(0)); break;
+      case Op::kIndexMask: index_mask(c, a[0]); break;
+      case Op::kPushAttrib: push_attrib(c, a[0]); break;
+      case Op::kPopAttrib: pop_attrib(c); break;
       case Op::kMaterial: {
         const float v[4] = {f(3), f(4), f(5), f(6)};
         material(c, a[0], a[1], v, a[2] != 0);

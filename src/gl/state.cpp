@@ -2,6 +2,7 @@
 // into the engine's DrawState (lights in eye space as EyeLight, Material front/back).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "gl/api.hpp"
 #include "gl/commands.hpp"
@@ -371,6 +372,16 @@ void polygon_mode(Context& c, GLenum face, GLenum mode) {
   if (face != GL_FRONT) c.polygon_mode[1] = mode;
 }
 
+// Mesa keeps the clear index as an unsigned integer, truncating the float; a value
+// outside the integers (negative, huge, NaN) wraps or becomes 0 rather than being
+// undefined as a direct conversion would be.
+void clear_index(Context& c, float index) {
+  const double t = std::trunc(static_cast<double>(index));
+  c.clear_index = std::isfinite(t) && std::fabs(t) < 9.0e18 ? static_cast<GLuint>(static_cast<std::int64_t>(t)) : 0u;
+}
+
+void index_mask(Context& c, GLuint mask) { c.index_mask = mask; }
+
 // GL 2.1 section 3.5.5: any factor and units are accepted (no error but between
 // glBegin and glEnd); the engine ignores an offset that comes out non-finite.
 void polygon_offset(Context& c, float factor, float units) {
@@ -561,6 +572,14 @@ void glScissor(Context& c, GLint x, GLint y, GLsizei w, GLsizei h) {
   SL_RECORD(Op::kScissor, W(static_cast<std::uint32_t>(x)), W(static_cast<std::uint32_t>(y)),
             W(static_cast<std::uint32_t>(w)), W(static_cast<std::uint32_t>(h)));
   scissor(c, x, y, w, h);
+}
+void glClearIndex(Context& c, GLfloat index) {
+  SL_RECORD(Op::kClearIndex, W(index));
+  clear_index(c, index);
+}
+void glIndexMask(Context& c, GLuint mask) {
+  SL_RECORD(Op::kIndexMask, W(mask));
+  index_mask(c, mask);
 }
 void glPointSize(Context& c, GLfloat size) {
   SL_RECORD(Op::kPointSize, W(size));

@@ -3,6 +3,7 @@
 // index lists, ordered so the provoking vertex of GL 2.1 table 2.12 comes last.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "gl/api.hpp"
@@ -203,6 +204,12 @@ void assemble(Context& c, GLenum mode, std::uint32_t first, std::uint32_t count,
       }
       const bool quads_02 = mode == GL_QUADS && !flat;
       auto fill = [&](const std::uint32_t* p, int k) { fill_polygon(tris, quads_02, p, k); };
+      // GL 1.1 section 3.5.4: an edge is drawn, in line mode, and its starting vertex,
+      // in point mode, when that vertex's edge flag is true. Flags mark the edges of
+      // independent triangles, quads and polygons; every edge of a strip or fan is a
+      // boundary edge (section 2.6.2).
+      const bool flagged = mode == GL_TRIANGLES || mode == GL_QUADS || mode == GL_POLYGON;
+      auto boundary = [&](std::uint32_t v) { return !flagged || c.edge_flags[first + v] != 0; };
       Facing facing;
       facing.prepare(c, first, count);
       for_each_polygon(mode, n, seq, [&](const std::uint32_t* p, int k) {
@@ -211,10 +218,12 @@ void assemble(Context& c, GLenum mode, std::uint32_t first, std::uint32_t count,
         switch (c.polygon_mode[front ? 0 : 1]) {
           case GL_FILL: fill(p, k); break;
           case GL_LINE:
-            for (int i = 0; i < k; ++i) lines.insert(lines.end(), {p[i], p[(i + 1) % k]});
+            for (int i = 0; i < k; ++i)
+              if (boundary(p[i])) lines.insert(lines.end(), {p[i], p[(i + 1) % k]});
             break;
           default:
-            for (int i = 0; i < k; ++i) points.push_back(p[i]);
+            for (int i = 0; i < k; ++i)
+              if (boundary(p[i])) points.push_back(p[i]);
             break;
         }
       });
@@ -228,11 +237,12 @@ void assemble(Context& c, GLenum mode, std::uint32_t first, std::uint32_t count,
   add_draw(c, Primitive::kPoints, first, count, points, state);
 }
 
-void push_vertex(Context& c, const Vec4& p, const Vec3& n, const Vec4& col, const Vec4& t) {
+void push_vertex(Context& c, const Vec4& p, const Vec3& n, const Vec4& col, const Vec4& t, bool edge) {
   c.positions.push_back(p);
   c.normals.push_back(n);
   c.colors.push_back(col);
   c.texcoords.push_back({t.x, t.y});
+  c.edge_flags.push_back(edge ? 1 : 0);
 }
 
 void drop_vertices(Context& c, std::size_t keep) {
@@ -240,6 +250,7 @@ void drop_vertices(Context& c, std::size_t keep) {
   c.normals.resize(keep);
   c.colors.resize(keep);
   c.texcoords.resize(keep);
+  c.edge_flags.resize(keep);
 }
 
 void maybe_flush(Context& c) {
@@ -412,7 +423,7 @@ void end(Context& c) {
 void vertex(Context& c, Vec4 p) {
   // A vertex outside glBegin/glEnd has no effect (GL 2.1 section 2.6.3).
   if (!c.in_begin_end) return;
-  push_vertex(c, p, c.normal, c.color, c.texcoord);
+  push_vertex(c, p, c.normal, c.color, c.texcoord, c.edge_flag);
 }
 
 void set_normal(Context& c, Vec3 n) { c.normal = n; }
@@ -423,6 +434,10 @@ void set_color(Context& c, Vec4 col) {
 }
 
 void set_texcoord(Context& c, Vec4 t) { c.texcoord = t; }
+
+void set_index(Context& c, float index) { c.index = index; }
+
+void set_edge_flag(Context& c, bool flag) { c.edge_flag = flag; }
 
 // ---------------------------------------------------------------------------------------
 // Vertex arrays.
@@ -474,6 +489,8 @@ struct Element {
   Vec3 normal;
   Vec4 color;
   Vec4 texcoord;
+  float index = 1;
+  bool edge_flag = true;
 };
 
 // The attributes of array element i: from the enabled arrays, else the current values
@@ -483,6 +500,8 @@ Element element(const Context& c, GLint i) {
   e.normal = c.normal;
   e.color = c.color;
   e.texcoord = c.texcoord;
+  e.index = c.index;
+  e.edge_flag = c.edge_flag;
   if (c.vertex_array.enabled && c.vertex_array.pointer) {
     float v[4] = {0, 0, 0, 1};
     fetch(c.vertex_array, i, false, v);
@@ -503,6 +522,12 @@ Element element(const Context& c, GLint i) {
     fetch(c.texcoord_array, i, false, v);
     e.texcoord = {v[0], v[1], v[2], v[3]};
   }
+  if (c.index_array.enabled && c.index_array.pointer) fetch(c.index_array, i, false, &e.index);
+  if (c.edge_flag_array.enabled && c.edge_flag_array.pointer) {
+    float flag = 1;
+    fetch(c.edge_flag_array, i, false, &flag);
+    e.edge_flag = flag != 0.0f;
+  }
   return e;
 }
 
@@ -518,6 +543,8 @@ void record_element(Context& c, GLint i) {
     record(c, Op::kColor, {W(e.color.x), W(e.color.y), W(e.color.z), W(e.color.w)});
   if (c.texcoord_array.enabled)
     record(c, Op::kTexCoord, {W(e.texcoord.x), W(e.texcoord.y), W(e.texcoord.z), W(e.texcoord.w)});
+  if (c.index_array.enabled) record(c, Op::kIndex, {W(e.index)});
+  if (c.edge_flag_array.enabled) record(c, Op::kEdgeFlag, {W(e.edge_flag ? 1u : 0u)});
   if (have_vertices(c))
     record(c, Op::kVertex, {W(e.position.x), W(e.position.y), W(e.position.z), W(e.position.w)});
 }
@@ -530,6 +557,8 @@ void array_element(Context& c, GLint i) {
   if (c.normal_array.enabled) set_normal(c, e.normal);
   if (c.color_array.enabled) set_color(c, e.color);
   if (c.texcoord_array.enabled) set_texcoord(c, e.texcoord);
+  if (c.index_array.enabled) c.index = e.index;
+  if (c.edge_flag_array.enabled) c.edge_flag = e.edge_flag;
   if (have_vertices(c)) vertex(c, e.position);
 }
 
@@ -568,7 +597,7 @@ namespace {
 inline void cmd_vertex(Context& c, float x, float y, float z, float w) {
   SL_RECORD(Op::kVertex, W(x), W(y), W(z), W(w));
   if (!c.in_begin_end) return;
-  push_vertex(c, {x, y, z, w}, c.normal, c.color, c.texcoord);
+  push_vertex(c, {x, y, z, w}, c.normal, c.color, c.texcoord, c.edge_flag);
 }
 inline void cmd_normal(Context& c, float x, float y, float z) {
   SL_RECORD(Op::kNormal, W(x), W(y), W(z));
@@ -581,6 +610,14 @@ inline void cmd_color(Context& c, float r, float g, float b, float a) {
 inline void cmd_texcoord(Context& c, float s, float t, float r, float q) {
   SL_RECORD(Op::kTexCoord, W(s), W(t), W(r), W(q));
   c.texcoord = {s, t, r, q};
+}
+inline void cmd_index(Context& c, float index) {
+  SL_RECORD(Op::kIndex, W(index));
+  set_index(c, index);
+}
+inline void cmd_edge_flag(Context& c, bool flag) {
+  SL_RECORD(Op::kEdgeFlag, W(flag ? 1u : 0u));
+  set_edge_flag(c, flag);
 }
 template <class T>
 float f(T v) {
@@ -662,6 +699,46 @@ SL_TEXCOORD_FORMS(i, GLint)
 SL_TEXCOORD_FORMS(f, GLfloat)
 SL_TEXCOORD_FORMS(d, GLdouble)
 
+// Colour indexes are not normalized: the value is the index (GL 1.1 section 2.7).
+#define SL_INDEX_FORMS(suffix, T)                                                                    \
+  void glIndex##suffix(Context& c, T i) { cmd_index(c, f(i)); }                                       \
+  void glIndex##suffix##v(Context& c, const T* v) {                                                   \
+    if (v) cmd_index(c, f(v[0]));                                                                     \
+  }
+SL_INDEX_FORMS(s, GLshort)
+SL_INDEX_FORMS(i, GLint)
+SL_INDEX_FORMS(f, GLfloat)
+SL_INDEX_FORMS(d, GLdouble)
+SL_INDEX_FORMS(ub, GLubyte)
+
+void glEdgeFlag(Context& c, GLboolean flag) { cmd_edge_flag(c, flag != GL_FALSE); }
+void glEdgeFlagv(Context& c, const GLboolean* flag) {
+  if (flag) cmd_edge_flag(c, *flag != GL_FALSE);
+}
+
+// GL 1.1 section 2.9: Rect(x1, y1, x2, y2) is exactly Begin(POLYGON), Vertex2(x1, y1),
+// Vertex2(x2, y1), Vertex2(x2, y2), Vertex2(x1, y2), End; so it is compiled into a
+// display list as those commands.
+namespace {
+void rect(Context& c, float x1, float y1, float x2, float y2) {
+  glBegin(c, GL_POLYGON);
+  cmd_vertex(c, x1, y1, 0, 1);
+  cmd_vertex(c, x2, y1, 0, 1);
+  cmd_vertex(c, x2, y2, 0, 1);
+  cmd_vertex(c, x1, y2, 0, 1);
+  glEnd(c);
+}
+}  // namespace
+#define SL_RECT_FORMS(suffix, T)                                                                     \
+  void glRect##suffix(Context& c, T x1, T y1, T x2, T y2) { rect(c, f(x1), f(y1), f(x2), f(y2)); }     \
+  void glRect##suffix##v(Context& c, const T* v1, const T* v2) {                                      \
+    if (v1 && v2) rect(c, f(v1[0]), f(v1[1]), f(v2[0]), f(v2[1]));                                    \
+  }
+SL_RECT_FORMS(s, GLshort)
+SL_RECT_FORMS(i, GLint)
+SL_RECT_FORMS(f, GLfloat)
+SL_RECT_FORMS(d, GLdouble)
+
 // ---- vertex arrays
 void glEnableClientState(Context& c, GLenum array) {
   ArrayState* a = c.client_array(array);
@@ -704,6 +781,76 @@ void glTexCoordPointer(Context& c, GLint size, GLenum type, GLsizei stride, cons
               type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE);
 }
 
+// Index types of the glIndexPointer reference page (no GL_BYTE, no GL_UNSIGNED_SHORT).
+void glIndexPointer(Context& c, GLenum type, GLsizei stride, const GLvoid* pointer) {
+  set_pointer(c, c.index_array, 1, type, stride, pointer, true,
+              type == GL_UNSIGNED_BYTE || type == GL_SHORT || type == GL_INT || type == GL_FLOAT ||
+                  type == GL_DOUBLE);
+}
+void glEdgeFlagPointer(Context& c, GLsizei stride, const GLvoid* pointer) {
+  set_pointer(c, c.edge_flag_array, 1, GL_UNSIGNED_BYTE, stride, pointer, true, true);
+}
+
+namespace {
+// One row of GL 1.1 table 2.5: which arrays a format enables, their sizes, the colour
+// type, and the offsets (in bytes) of each part and the whole element's size.
+struct InterleavedFormat {
+  GLenum format;
+  int texcoord_size, color_size, vertex_size;  // 0: the array is disabled
+  GLenum color_type;
+  bool normal;
+  int color_offset, normal_offset, vertex_offset, element_size;
+};
+constexpr int kF = sizeof(GLfloat);
+constexpr int kC4ub = 4 * sizeof(GLubyte);  // table 2.5's c: four bytes, a multiple of a float's size
+constexpr InterleavedFormat kInterleavedFormats[] = {
+    {GL_V2F, 0, 0, 2, 0, false, 0, 0, 0, 2 * kF},
+    {GL_V3F, 0, 0, 3, 0, false, 0, 0, 0, 3 * kF},
+    {GL_C4UB_V2F, 0, 4, 2, GL_UNSIGNED_BYTE, false, 0, 0, kC4ub, kC4ub + 2 * kF},
+    {GL_C4UB_V3F, 0, 4, 3, GL_UNSIGNED_BYTE, false, 0, 0, kC4ub, kC4ub + 3 * kF},
+    {GL_C3F_V3F, 0, 3, 3, GL_FLOAT, false, 0, 0, 3 * kF, 6 * kF},
+    {GL_N3F_V3F, 0, 0, 3, 0, true, 0, 0, 3 * kF, 6 * kF},
+    {GL_C4F_N3F_V3F, 0, 4, 3, GL_FLOAT, true, 0, 4 * kF, 7 * kF, 10 * kF},
+    {GL_T2F_V3F, 2, 0, 3, 0, false, 0, 0, 2 * kF, 5 * kF},
+    {GL_T4F_V4F, 4, 0, 4, 0, false, 0, 0, 4 * kF, 8 * kF},
+    {GL_T2F_C4UB_V3F, 2, 4, 3, GL_UNSIGNED_BYTE, false, 2 * kF, 0, kC4ub + 2 * kF, kC4ub + 5 * kF},
+    {GL_T2F_C3F_V3F, 2, 3, 3, GL_FLOAT, false, 2 * kF, 0, 5 * kF, 8 * kF},
+    {GL_T2F_N3F_V3F, 2, 0, 3, 0, true, 0, 2 * kF, 5 * kF, 8 * kF},
+    {GL_T2F_C4F_N3F_V3F, 2, 4, 3, GL_FLOAT, true, 2 * kF, 6 * kF, 9 * kF, 12 * kF},
+    {GL_T4F_C4F_N3F_V4F, 4, 4, 4, GL_FLOAT, true, 4 * kF, 8 * kF, 11 * kF, 15 * kF},
+};
+// The pointer `offset` bytes past p, computed on the address: p may be null or any
+// value the program chose, which pointer arithmetic could not promise to keep.
+const void* offset_pointer(const void* p, int offset) {
+  return reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(p) + static_cast<std::uintptr_t>(offset));
+}
+void set_array(ArrayState& a, bool enabled, GLint size, GLenum type, GLsizei stride, const void* pointer) {
+  a.enabled = enabled;
+  if (!enabled) return;
+  a.size = size;
+  a.type = type;
+  a.stride = stride;
+  a.pointer = pointer;
+}
+}  // namespace
+
+// GL 1.1 section 2.8: client state only, so never compiled into a display list.
+void glInterleavedArrays(Context& c, GLenum format, GLsizei stride, const GLvoid* pointer) {
+  if (stride < 0) return c.set_error(GL_INVALID_VALUE);
+  const InterleavedFormat* f = nullptr;
+  for (const InterleavedFormat& row : kInterleavedFormats)
+    if (row.format == format) f = &row;
+  if (!f) return c.set_error(GL_INVALID_ENUM);
+  const GLsizei str = stride != 0 ? stride : f->element_size;
+  c.edge_flag_array.enabled = false;
+  c.index_array.enabled = false;
+  set_array(c.texcoord_array, f->texcoord_size > 0, f->texcoord_size, GL_FLOAT, str, pointer);
+  set_array(c.color_array, f->color_size > 0, f->color_size, f->color_type, str,
+            offset_pointer(pointer, f->color_offset));
+  set_array(c.normal_array, f->normal, 3, GL_FLOAT, str, offset_pointer(pointer, f->normal_offset));
+  set_array(c.vertex_array, true, f->vertex_size, GL_FLOAT, str, offset_pointer(pointer, f->vertex_offset));
+}
+
 void glArrayElement(Context& c, GLint i) {
   if (c.recording()) {
     record_element(c, i);
@@ -725,6 +872,8 @@ namespace {
 template <class Seq>
 bool compile_elements(Context& c, GLenum mode, GLsizei count, Seq seq) {
   if (!have_vertices(c) || count <= 0 || c.compiling_overflowed) return false;
+  // Blocks carry no index or edge flag per vertex: those elements go as commands.
+  if (c.index_array.enabled || c.edge_flag_array.enabled) return false;
   std::uint32_t lo = 0xFFFFFFFFu, hi = 0;
   for (GLsizei k = 0; k < count; ++k) {
     const std::uint32_t i = seq(k);
@@ -810,7 +959,7 @@ void draw_elements(Context& c, GLenum mode, GLsizei count, Seq seq) {
   const std::uint32_t first = static_cast<std::uint32_t>(c.positions.size());
   for (GLsizei k = 0; k < count; ++k) {
     const Element e = element(c, static_cast<GLint>(seq(k)));
-    push_vertex(c, e.position, e.normal, e.color, e.texcoord);
+    push_vertex(c, e.position, e.normal, e.color, e.texcoord, e.edge_flag);
   }
   const std::size_t indices_before = c.indices.size();
   const auto n = static_cast<std::uint32_t>(count);
@@ -853,7 +1002,7 @@ void glDrawElements(Context& c, GLenum mode, GLsizei count, GLenum type, const G
   const std::uint32_t first = static_cast<std::uint32_t>(c.positions.size());
   for (std::uint64_t i = lo; i <= hi; ++i) {
     const Element e = element(c, static_cast<GLint>(i));
-    push_vertex(c, e.position, e.normal, e.color, e.texcoord);
+    push_vertex(c, e.position, e.normal, e.color, e.texcoord, e.edge_flag);
   }
   const std::size_t indices_before = c.indices.size();
   assemble(c, mode, first, static_cast<std::uint32_t>(range), static_cast<std::uint32_t>(count),

@@ -2,6 +2,7 @@
 # failing call changes nothing; rendering through OSMesa buffers. c_usage.c is
 # compiled as C to prove the headers work from C.
 softlight_test(gl_test gl
+  attrib_test.cpp
   c_usage.c
   conformance_test.cpp
   lists_test.cpp
@@ -9,7 +10,8 @@ softlight_test(gl_test gl
   polygon_offset_test.cpp
   render_test.cpp
   retained_lists_test.cpp
-  texture_test.cpp)
+  texture_test.cpp
+  vertex_specification_test.cpp)
 target_link_libraries(gl_test PRIVATE softlight::gl)
 
 # What an entry point reports when an allocation inside it fails or an internal error
