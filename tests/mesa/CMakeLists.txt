@@ -68,6 +68,8 @@ set(mesa_programs
   texture_sphere_mipmap
   texture_decal_matrix
   polygon_offset
+  rect_interleaved_edges
+  push_attrib
 )
 
 add_executable(mesa_compare mesa_compare.cpp)
