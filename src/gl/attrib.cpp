@@ -206,13 +206,13 @@ struct Group {
 // In the order of GL 1.1 table 6.x; groups without state in softlight are absent
 // (their bits are accepted and save nothing).
 constexpr Group kServerGroups[] = {
-    {GL_CURRENT_BIT, save_current},           {GL_POINT_BIT, save_point},
-    {GL_LINE_BIT, save_line},                 {GL_POLYGON_BIT, save_polygon},
-    {GL_LIGHTING_BIT, save_lighting},         {GL_DEPTH_BUFFER_BIT, save_depth_buffer},
-    {GL_ENABLE_BIT, save_enable},             {GL_TRANSFORM_BIT, save_transform},
-    {GL_VIEWPORT_BIT, save_viewport},         {GL_TEXTURE_BIT, save_texture},
-    {GL_SCISSOR_BIT, save_scissor},           {GL_COLOR_BUFFER_BIT, save_color_buffer},
-    {GL_HINT_BIT, save_hint},                 {GL_LIST_BIT, save_list},
+    {GL_CURRENT_BIT, save_current},   {GL_POINT_BIT, save_point},
+    {GL_LINE_BIT, save_line},         {GL_POLYGON_BIT, save_polygon},
+    {GL_LIGHTING_BIT, save_lighting}, {GL_DEPTH_BUFFER_BIT, save_depth_buffer},
+    {GL_ENABLE_BIT, save_enable},     {GL_TRANSFORM_BIT, save_transform},
+    {GL_VIEWPORT_BIT, save_viewport}, {GL_TEXTURE_BIT, save_texture},
+    {GL_SCISSOR_BIT, save_scissor},   {GL_COLOR_BUFFER_BIT, save_color_buffer},
+    {GL_HINT_BIT, save_hint},         {GL_LIST_BIT, save_list},
 };
 constexpr Group kClientGroups[] = {
     {GL_CLIENT_PIXEL_STORE_BIT, save_pixel_store},
@@ -220,7 +220,8 @@ constexpr Group kClientGroups[] = {
 };
 
 template <std::size_t N>
-void push(Context& c, std::vector<AttribRecord>& stack, int max_depth, const Group (&groups)[N], GLbitfield mask) {
+void push(Context& c, std::vector<AttribRecord>& stack, int max_depth, const Group (&groups)[N],
+          GLbitfield mask) {
   if (static_cast<int>(stack.size()) >= max_depth) return c.set_error(GL_STACK_OVERFLOW);
   AttribRecord r;
   r.mask = mask;
@@ -240,7 +241,9 @@ void pop(Context& c, std::vector<AttribRecord>& stack) {
 
 }  // namespace
 
-void push_attrib(Context& c, GLbitfield mask) { push(c, c.attrib_stack, kAttribStackDepth, kServerGroups, mask); }
+void push_attrib(Context& c, GLbitfield mask) {
+  push(c, c.attrib_stack, kAttribStackDepth, kServerGroups, mask);
+}
 
 void pop_attrib(Context& c) { pop(c, c.attrib_stack); }
 

@@ -4,6 +4,7 @@
 // GL_STACK_OVERFLOW / GL_STACK_UNDERFLOW, display lists (server stack compiled, client
 // stack not).
 #include <functional>
+#include <initializer_list>
 #include <vector>
 
 #include "gl/gl_fixture.hpp"
@@ -19,38 +20,41 @@ void add_get(Values& s, GLenum pname, int n) {
   s.insert(s.end(), v, v + n);
 }
 
+// The values of the queries `gets`, each (name, number of values), in order.
+struct Get {
+  GLenum pname;
+  int count;
+};
+Values gets(std::initializer_list<Get> list) {
+  Values s;
+  for (const Get& g : list) add_get(s, g.pname, g.count);
+  return s;
+}
+
 // Every value of a group, by the queries that return it (GL 1.1 tables 6.5 to 6.22).
 Values current_values() {
-  Values s;
-  add_get(s, GL_CURRENT_COLOR, 4);
-  add_get(s, GL_CURRENT_NORMAL, 3);
-  add_get(s, GL_CURRENT_TEXTURE_COORDS, 4);
-  add_get(s, GL_CURRENT_INDEX, 1);
-  add_get(s, GL_EDGE_FLAG, 1);
-  return s;
+  return gets({{GL_CURRENT_COLOR, 4},
+               {GL_CURRENT_NORMAL, 3},
+               {GL_CURRENT_TEXTURE_COORDS, 4},
+               {GL_CURRENT_INDEX, 1},
+               {GL_EDGE_FLAG, 1}});
 }
-Values point_values() {
-  Values s;
-  add_get(s, GL_POINT_SIZE, 1);
-  return s;
-}
-Values line_values() {
-  Values s;
-  add_get(s, GL_LINE_WIDTH, 1);
-  return s;
-}
+Values point_values() { return gets({{GL_POINT_SIZE, 1}}); }
+Values line_values() { return gets({{GL_LINE_WIDTH, 1}}); }
 Values polygon_values() {
   Values s;
-  for (GLenum p : {GL_CULL_FACE, GL_CULL_FACE_MODE, GL_FRONT_FACE, GL_POLYGON_OFFSET_FACTOR, GL_POLYGON_OFFSET_UNITS,
-                   GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT})
+  for (GLenum p :
+       {GL_CULL_FACE, GL_CULL_FACE_MODE, GL_FRONT_FACE, GL_POLYGON_OFFSET_FACTOR, GL_POLYGON_OFFSET_UNITS,
+        GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT})
     add_get(s, p, 1);
   add_get(s, GL_POLYGON_MODE, 2);
   return s;
 }
 Values lighting_values() {
   Values s;
-  for (GLenum p : {GL_COLOR_MATERIAL, GL_COLOR_MATERIAL_FACE, GL_COLOR_MATERIAL_PARAMETER, GL_LIGHT_MODEL_LOCAL_VIEWER,
-                   GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHTING, GL_SHADE_MODEL})
+  for (GLenum p :
+       {GL_COLOR_MATERIAL, GL_COLOR_MATERIAL_FACE, GL_COLOR_MATERIAL_PARAMETER, GL_LIGHT_MODEL_LOCAL_VIEWER,
+        GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHTING, GL_SHADE_MODEL})
     add_get(s, p, 1);
   add_get(s, GL_LIGHT_MODEL_AMBIENT, 4);
   for (GLenum face : {GL_FRONT, GL_BACK})
@@ -61,8 +65,9 @@ Values lighting_values() {
     }
   for (int i = 0; i < 8; ++i) {
     add_get(s, GL_LIGHT0 + i, 1);
-    for (GLenum p : {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT,
-                     GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION}) {
+    for (GLenum p :
+         {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT,
+          GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION}) {
       float v[4] = {};
       glGetLightfv(GL_LIGHT0 + i, p, v);
       s.insert(s.end(), v, v + 4);
@@ -77,9 +82,9 @@ Values depth_values() {
 }
 Values enable_values() {
   Values s;
-  for (GLenum p : {GL_LIGHTING, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_DEPTH_TEST, GL_COLOR_MATERIAL, GL_CULL_FACE,
-                   GL_SCISSOR_TEST, GL_DITHER, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_POLYGON_OFFSET_FILL,
-                   GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT})
+  for (GLenum p : {GL_LIGHTING, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_DEPTH_TEST, GL_COLOR_MATERIAL,
+                   GL_CULL_FACE, GL_SCISSOR_TEST, GL_DITHER, GL_TEXTURE_1D, GL_TEXTURE_2D,
+                   GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT})
     s.push_back(glIsEnabled(p));
   for (int i = 0; i < 8; ++i) s.push_back(glIsEnabled(GL_LIGHT0 + i));
   return s;
@@ -89,12 +94,7 @@ Values transform_values() {
   for (GLenum p : {GL_MATRIX_MODE, GL_NORMALIZE, GL_RESCALE_NORMAL}) add_get(s, p, 1);
   return s;
 }
-Values viewport_values() {
-  Values s;
-  add_get(s, GL_VIEWPORT, 4);
-  add_get(s, GL_DEPTH_RANGE, 2);
-  return s;
-}
+Values viewport_values() { return gets({{GL_VIEWPORT, 4}, {GL_DEPTH_RANGE, 2}}); }
 Values texture_values() {
   Values s;
   for (GLenum p : {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D}) add_get(s, p, 1);
@@ -112,32 +112,19 @@ Values texture_values() {
   s.push_back(mode);
   return s;
 }
-Values scissor_values() {
-  Values s;
-  add_get(s, GL_SCISSOR_TEST, 1);
-  add_get(s, GL_SCISSOR_BOX, 4);
-  return s;
-}
+Values scissor_values() { return gets({{GL_SCISSOR_TEST, 1}, {GL_SCISSOR_BOX, 4}}); }
 Values color_buffer_values() {
-  Values s;
-  add_get(s, GL_DITHER, 1);
-  add_get(s, GL_COLOR_CLEAR_VALUE, 4);
-  add_get(s, GL_INDEX_CLEAR_VALUE, 1);
-  add_get(s, GL_INDEX_WRITEMASK, 1);
-  return s;
+  return gets(
+      {{GL_DITHER, 1}, {GL_COLOR_CLEAR_VALUE, 4}, {GL_INDEX_CLEAR_VALUE, 1}, {GL_INDEX_WRITEMASK, 1}});
 }
 Values hint_values() {
   Values s;
-  for (GLenum p : {GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT, GL_POLYGON_SMOOTH_HINT,
-                   GL_FOG_HINT})
+  for (GLenum p : {GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT,
+                   GL_POLYGON_SMOOTH_HINT, GL_FOG_HINT})
     add_get(s, p, 1);
   return s;
 }
-Values list_values() {
-  Values s;
-  add_get(s, GL_LIST_BASE, 1);
-  return s;
-}
+Values list_values() { return gets({{GL_LIST_BASE, 1}}); }
 
 // Changes every value of a group away from the defaults.
 void change_current() {
@@ -200,9 +187,9 @@ void change_depth() {
   glDepthMask(GL_FALSE);
 }
 void change_enables() {
-  for (GLenum p : {GL_LIGHTING, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_DEPTH_TEST, GL_COLOR_MATERIAL, GL_CULL_FACE,
-                   GL_SCISSOR_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE,
-                   GL_POLYGON_OFFSET_POINT})
+  for (GLenum p : {GL_LIGHTING, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_DEPTH_TEST, GL_COLOR_MATERIAL,
+                   GL_CULL_FACE, GL_SCISSOR_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_POLYGON_OFFSET_FILL,
+                   GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT})
     glEnable(p);
   glDisable(GL_DITHER);
   for (int i = 0; i < 8; ++i) glEnable(GL_LIGHT0 + i);
@@ -235,8 +222,8 @@ void change_color_buffer() {
   glIndexMask(0x0F);
 }
 void change_hint() {
-  for (GLenum p : {GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT, GL_POLYGON_SMOOTH_HINT,
-                   GL_FOG_HINT})
+  for (GLenum p : {GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT,
+                   GL_POLYGON_SMOOTH_HINT, GL_FOG_HINT})
     glHint(p, GL_NICEST);
 }
 void change_list() { glListBase(42); }
@@ -423,9 +410,9 @@ TEST(GlAttribStack, TextureBindingOfADeletedObjectBecomesTheDefault) {
 
 Values client_values() {
   Values s;
-  for (GLenum p : {GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS,
-                   GL_PACK_ALIGNMENT, GL_UNPACK_SWAP_BYTES, GL_UNPACK_LSB_FIRST, GL_UNPACK_ROW_LENGTH,
-                   GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_ALIGNMENT})
+  for (GLenum p : {GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS,
+                   GL_PACK_SKIP_PIXELS, GL_PACK_ALIGNMENT, GL_UNPACK_SWAP_BYTES, GL_UNPACK_LSB_FIRST,
+                   GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_ALIGNMENT})
     add_get(s, p, 1);
   return s;
 }

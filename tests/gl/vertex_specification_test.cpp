@@ -154,8 +154,8 @@ TEST(GlInterleavedArrays, EveryFormatSetsTheArraysOfTable25) {
     SCOPED_TRACE(r.format);
     for (GLsizei stride : {0, 64}) {
       // Every array enabled first, so the format's disables are seen too.
-      for (GLenum a : {GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_INDEX_ARRAY,
-                       GL_EDGE_FLAG_ARRAY})
+      for (GLenum a : {GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY,
+                       GL_INDEX_ARRAY, GL_EDGE_FLAG_ARRAY})
         glEnableClientState(a);
       glInterleavedArrays(r.format, stride, data + 8);
       EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
@@ -209,7 +209,8 @@ TEST(GlInterleavedArrays, DrawsWithUnsignedByteAndFloatColours) {
   static_assert(sizeof(C4ubV2f) == 12);
   glInterleavedArrays(GL_C4UB_V2F, 0, quad);
   glDrawArrays(GL_QUADS, 0, 4);
-  const GLfloat c3f_v3f[4][6] = {{0, 0, 1, 18, 18, 0}, {0, 0, 1, 30, 18, 0}, {0, 0, 1, 30, 30, 0}, {0, 0, 1, 18, 30, 0}};
+  const GLfloat c3f_v3f[4][6] = {
+      {0, 0, 1, 18, 18, 0}, {0, 0, 1, 30, 18, 0}, {0, 0, 1, 30, 30, 0}, {0, 0, 1, 18, 30, 0}};
   glInterleavedArrays(GL_C3F_V3F, 0, c3f_v3f);
   glDrawArrays(GL_QUADS, 0, 4);
   EXPECT_EQ(gl.rgba(8, 8), (std::array<int, 4>{255, 0, 0, 255}));
@@ -266,20 +267,26 @@ bool right(GlContext& gl) { return gl.rgba(27, 16) == kWhite; }
 bool top(GlContext& gl) { return gl.rgba(16, 27) == kWhite; }
 bool left(GlContext& gl) { return gl.rgba(4, 16) == kWhite; }
 
+// The square as one primitive of `mode` with v1, which starts the right edge, flagged
+// as not starting a boundary edge.
+void square_without_v1(GLenum mode) {
+  glBegin(mode);
+  glVertex2fv(kSquare[0]);
+  glEdgeFlag(GL_FALSE);
+  glVertex2fv(kSquare[1]);
+  glEdgeFlag(GL_TRUE);
+  glVertex2fv(kSquare[2]);
+  glVertex2fv(kSquare[3]);
+  glEnd();
+}
+
 TEST(GlEdgeFlags, LineModeSkipsEdgesStartingAtNonBoundaryVertices) {
   for (GLenum mode : {GLenum(GL_QUADS), GLenum(GL_POLYGON)}) {
     SCOPED_TRACE(mode);
     GlContext gl;
     gl.pixel_projection();
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    glBegin(mode);
-    glVertex2fv(kSquare[0]);
-    glEdgeFlag(GL_FALSE);
-    glVertex2fv(kSquare[1]);
-    glEdgeFlag(GL_TRUE);
-    glVertex2fv(kSquare[2]);
-    glVertex2fv(kSquare[3]);
-    glEnd();
+    square_without_v1(mode);
     EXPECT_TRUE(bottom(gl));
     EXPECT_FALSE(right(gl));
     EXPECT_TRUE(top(gl));
@@ -329,14 +336,7 @@ TEST(GlEdgeFlags, PointModeSkipsNonBoundaryVertices) {
   GlContext gl;
   gl.pixel_projection();
   glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
-  glBegin(GL_QUADS);
-  glVertex2fv(kSquare[0]);
-  glEdgeFlag(GL_FALSE);
-  glVertex2fv(kSquare[1]);
-  glEdgeFlag(GL_TRUE);
-  glVertex2fv(kSquare[2]);
-  glVertex2fv(kSquare[3]);
-  glEnd();
+  square_without_v1(GL_QUADS);
   EXPECT_EQ(gl.rgba(4, 4), kWhite);
   EXPECT_EQ(gl.rgba(27, 4), kBlack);
   EXPECT_EQ(gl.rgba(27, 27), kWhite);
