@@ -31,11 +31,6 @@ std::vector<float> material(GLenum face, GLenum pname, int n) {
   v.resize(n);
   return v;
 }
-GLint get_int(GLenum pname) {
-  GLint v = -999;
-  glGetIntegerv(pname, &v);
-  return v;
-}
 using V = std::vector<float>;
 const V kIdentity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
 

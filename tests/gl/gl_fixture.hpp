@@ -47,6 +47,19 @@ struct GlContext {
   }
 };
 
+// One integer or float state value (the first of a query's values); -999 when the
+// query wrote nothing.
+inline GLint get_int(GLenum pname) {
+  GLint v = -999;
+  glGetIntegerv(pname, &v);
+  return v;
+}
+inline float get_float(GLenum pname) {
+  GLfloat v = -999;
+  glGetFloatv(pname, &v);
+  return v;
+}
+
 inline std::array<int, 4> rgb255(float r, float g, float b, float a = 1) {
   auto q = [](float v) { return static_cast<int>(v * 255.0f + 0.5f); };
   return {q(r), q(g), q(b), q(a)};

@@ -13,16 +13,6 @@ namespace {
 using Rgba = std::array<int, 4>;
 const Rgba kRed{255, 0, 0, 255}, kGreen{0, 255, 0, 255}, kBlack{0, 0, 0, 255}, kWhite{255, 255, 255, 255};
 
-float get_float(GLenum pname) {
-  GLfloat v = -999;
-  glGetFloatv(pname, &v);
-  return v;
-}
-GLint get_int(GLenum pname) {
-  GLint v = -999;
-  glGetIntegerv(pname, &v);
-  return v;
-}
 GLboolean get_bool(GLenum pname) {
   GLboolean v = 77;
   glGetBooleanv(pname, &v);

@@ -18,11 +18,6 @@ namespace {
 
 using Rgba = std::array<int, 4>;
 
-GLint get_int(GLenum pname) {
-  GLint v = -999;
-  glGetIntegerv(pname, &v);
-  return v;
-}
 GLint tex_param(GLenum pname) {
   GLint v = -999;
   glGetTexParameteriv(GL_TEXTURE_2D, pname, &v);

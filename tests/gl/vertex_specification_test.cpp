@@ -9,16 +9,6 @@
 namespace softlight::test {
 namespace {
 
-GLint get_int(GLenum pname) {
-  GLint v = -999;
-  glGetIntegerv(pname, &v);
-  return v;
-}
-float get_float(GLenum pname) {
-  GLfloat v = -999;
-  glGetFloatv(pname, &v);
-  return v;
-}
 const void* get_pointer(GLenum pname) {
   GLvoid* p = reinterpret_cast<GLvoid*>(std::uintptr_t(1));
   glGetPointerv(pname, &p);
