@@ -67,11 +67,11 @@ int main(int argc, char **argv) {
 
   /* Viewport and scissor. */
   glPushAttrib(GL_VIEWPORT_BIT | GL_SCISSOR_BIT);
-  glViewport(0, 0, 128, 128);
+  glViewport(64, 64, 128, 128);
   glEnable(GL_SCISSOR_TEST);
   glScissor(110, 140, 20, 40);
   glColor3f(0.2f, 0.9f, 0.4f);
-  square(220, 280, 80); /* lands at (110, 140) in the half-size viewport */
+  square(92, 152, 80); /* window (110, 140) to (150, 180) in the half-size viewport */
   glPopAttrib();
   square(140, 140, 40);
   harness_check("viewport and scissor");
