@@ -263,7 +263,10 @@ std::vector<double> snapshot() {
                    GL_SHADE_MODEL, GL_MATRIX_MODE, GL_MODELVIEW_STACK_DEPTH, GL_PROJECTION_STACK_DEPTH,
                    GL_DEPTH_FUNC, GL_CULL_FACE_MODE, GL_FRONT_FACE, GL_POINT_SIZE, GL_LINE_WIDTH,
                    GL_PACK_ALIGNMENT, GL_LIGHT_MODEL_COLOR_CONTROL, GL_COLOR_MATERIAL_PARAMETER, GL_LIST_INDEX,
-                   GL_VERTEX_ARRAY_SIZE, GL_COLOR_ARRAY_SIZE, GL_PERSPECTIVE_CORRECTION_HINT})
+                   GL_VERTEX_ARRAY_SIZE, GL_COLOR_ARRAY_SIZE, GL_PERSPECTIVE_CORRECTION_HINT, GL_CURRENT_INDEX,
+                   GL_EDGE_FLAG, GL_INDEX_ARRAY_TYPE, GL_INDEX_ARRAY_STRIDE, GL_EDGE_FLAG_ARRAY_STRIDE,
+                   GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_VERTEX_ARRAY_STRIDE,
+                   GL_ATTRIB_STACK_DEPTH, GL_CLIENT_ATTRIB_STACK_DEPTH})
     add(p, 1);
   add(GL_MODELVIEW_MATRIX, 16);
   add(GL_PROJECTION_MATRIX, 16);
@@ -343,6 +346,13 @@ TEST(GlErrors, EachBadCallRaisesItsErrorAndChangesNothing) {
       {"glVertexPointer size 1", [&] { glVertexPointer(1, GL_FLOAT, 0, four); }, GL_INVALID_VALUE},
       {"glVertexPointer type byte", [&] { glVertexPointer(3, GL_BYTE, 0, four); }, GL_INVALID_ENUM},
       {"glVertexPointer stride < 0", [&] { glVertexPointer(3, GL_FLOAT, -4, four); }, GL_INVALID_VALUE},
+      {"glIndexPointer type byte", [&] { glIndexPointer(GL_BYTE, 0, four); }, GL_INVALID_ENUM},
+      {"glIndexPointer stride < 0", [&] { glIndexPointer(GL_FLOAT, -4, four); }, GL_INVALID_VALUE},
+      {"glEdgeFlagPointer stride < 0", [&] { glEdgeFlagPointer(-1, four); }, GL_INVALID_VALUE},
+      {"glInterleavedArrays(bad)", [&] { glInterleavedArrays(GL_RGBA, 0, four); }, GL_INVALID_ENUM},
+      {"glInterleavedArrays stride < 0", [&] { glInterleavedArrays(GL_V3F, -1, four); }, GL_INVALID_VALUE},
+      {"glPopAttrib underflow", [] { glPopAttrib(); }, GL_STACK_UNDERFLOW},
+      {"glPopClientAttrib underflow", [] { glPopClientAttrib(); }, GL_STACK_UNDERFLOW},
       {"glNormalPointer type ubyte", [&] { glNormalPointer(GL_UNSIGNED_BYTE, 0, four); }, GL_INVALID_ENUM},
       {"glColorPointer size 2", [&] { glColorPointer(2, GL_FLOAT, 0, four); }, GL_INVALID_VALUE},
       {"glTexCoordPointer size 5", [&] { glTexCoordPointer(5, GL_FLOAT, 0, four); }, GL_INVALID_VALUE},
