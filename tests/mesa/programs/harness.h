@@ -128,6 +128,16 @@ static inline int harness_end(void) {
   return status;
 }
 
+/* Window coordinates one to one: x and y in [0, 256] map to the pixels, z in [-1, 1].
+ * Leaves GL_MODELVIEW current, with the identity. */
+static inline void harness_pixel_ortho(void) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0.0, HARNESS_WIDTH, 0.0, HARNESS_HEIGHT, -1.0, 1.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+}
+
 /* The perspective camera most programs share: 40 degree vertical field of view,
  * eye on +z looking at the origin. Leaves GL_MODELVIEW current. */
 static inline void harness_camera(double eye_distance) {

@@ -24,11 +24,7 @@ int main(int argc, char **argv) {
 
   glClearColor(0.05f, 0.05f, 0.1f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0.0, 256.0, 0.0, 256.0, -1.0, 1.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  harness_pixel_ortho();
 
   /* Current colour. */
   glColor3f(0.8f, 0.8f, 0.2f);

@@ -149,11 +149,7 @@ int main(int argc, char **argv) {
 
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0.0, 256.0, 0.0, 256.0, -1.0, 1.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  harness_pixel_ortho();
   glEnable(GL_CULL_FACE);
   rectangles();
   harness_check("glRect");
