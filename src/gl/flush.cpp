@@ -127,6 +127,7 @@ void Context::discard_issued() {
   keep_open(normals);
   keep_open(colors);
   keep_open(texcoords);
+  keep_open(edge_flags);
   begin_first = 0;
   indices.clear();
   draws.clear();

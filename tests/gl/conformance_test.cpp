@@ -6,6 +6,7 @@
 #include <cstring>
 #include <functional>
 #include <string>
+#include <tuple>
 
 #include "gl/gl_fixture.hpp"
 
@@ -28,11 +29,6 @@ std::vector<float> material(GLenum face, GLenum pname, int n) {
   std::vector<float> v(4, -999.0f);
   glGetMaterialfv(face, pname, v.data());
   v.resize(n);
-  return v;
-}
-GLint get_int(GLenum pname) {
-  GLint v = -999;
-  glGetIntegerv(pname, &v);
   return v;
 }
 using V = std::vector<float>;
@@ -132,8 +128,10 @@ TEST(GlDefaults, ImplementationLimits) {
   EXPECT_EQ(get_int(GL_MAX_LIGHTS), 8);
   EXPECT_EQ(get_int(GL_MAX_LIST_NESTING), 64);
   EXPECT_EQ(get_int(GL_MAX_MODELVIEW_STACK_DEPTH), 32);
-  EXPECT_EQ(get_int(GL_MAX_PROJECTION_STACK_DEPTH), 2);
-  EXPECT_EQ(get_int(GL_MAX_TEXTURE_STACK_DEPTH), 2);
+  EXPECT_EQ(get_int(GL_MAX_PROJECTION_STACK_DEPTH), 32);
+  EXPECT_EQ(get_int(GL_MAX_TEXTURE_STACK_DEPTH), 10);
+  EXPECT_EQ(get_int(GL_MAX_ATTRIB_STACK_DEPTH), 16);
+  EXPECT_EQ(get_int(GL_MAX_CLIENT_ATTRIB_STACK_DEPTH), 16);
   GLint dims[2];
   glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
   EXPECT_EQ(dims[0], 16384);
@@ -265,7 +263,10 @@ std::vector<double> snapshot() {
                    GL_SHADE_MODEL, GL_MATRIX_MODE, GL_MODELVIEW_STACK_DEPTH, GL_PROJECTION_STACK_DEPTH,
                    GL_DEPTH_FUNC, GL_CULL_FACE_MODE, GL_FRONT_FACE, GL_POINT_SIZE, GL_LINE_WIDTH,
                    GL_PACK_ALIGNMENT, GL_LIGHT_MODEL_COLOR_CONTROL, GL_COLOR_MATERIAL_PARAMETER, GL_LIST_INDEX,
-                   GL_VERTEX_ARRAY_SIZE, GL_COLOR_ARRAY_SIZE, GL_PERSPECTIVE_CORRECTION_HINT})
+                   GL_VERTEX_ARRAY_SIZE, GL_COLOR_ARRAY_SIZE, GL_PERSPECTIVE_CORRECTION_HINT, GL_CURRENT_INDEX,
+                   GL_EDGE_FLAG, GL_INDEX_ARRAY_TYPE, GL_INDEX_ARRAY_STRIDE, GL_EDGE_FLAG_ARRAY_STRIDE,
+                   GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_VERTEX_ARRAY_STRIDE,
+                   GL_ATTRIB_STACK_DEPTH, GL_CLIENT_ATTRIB_STACK_DEPTH})
     add(p, 1);
   add(GL_MODELVIEW_MATRIX, 16);
   add(GL_PROJECTION_MATRIX, 16);
@@ -345,6 +346,13 @@ TEST(GlErrors, EachBadCallRaisesItsErrorAndChangesNothing) {
       {"glVertexPointer size 1", [&] { glVertexPointer(1, GL_FLOAT, 0, four); }, GL_INVALID_VALUE},
       {"glVertexPointer type byte", [&] { glVertexPointer(3, GL_BYTE, 0, four); }, GL_INVALID_ENUM},
       {"glVertexPointer stride < 0", [&] { glVertexPointer(3, GL_FLOAT, -4, four); }, GL_INVALID_VALUE},
+      {"glIndexPointer type byte", [&] { glIndexPointer(GL_BYTE, 0, four); }, GL_INVALID_ENUM},
+      {"glIndexPointer stride < 0", [&] { glIndexPointer(GL_FLOAT, -4, four); }, GL_INVALID_VALUE},
+      {"glEdgeFlagPointer stride < 0", [&] { glEdgeFlagPointer(-1, four); }, GL_INVALID_VALUE},
+      {"glInterleavedArrays(bad)", [&] { glInterleavedArrays(GL_RGBA, 0, four); }, GL_INVALID_ENUM},
+      {"glInterleavedArrays stride < 0", [&] { glInterleavedArrays(GL_V3F, -1, four); }, GL_INVALID_VALUE},
+      {"glPopAttrib underflow", [] { glPopAttrib(); }, GL_STACK_UNDERFLOW},
+      {"glPopClientAttrib underflow", [] { glPopClientAttrib(); }, GL_STACK_UNDERFLOW},
       {"glNormalPointer type ubyte", [&] { glNormalPointer(GL_UNSIGNED_BYTE, 0, four); }, GL_INVALID_ENUM},
       {"glColorPointer size 2", [&] { glColorPointer(2, GL_FLOAT, 0, four); }, GL_INVALID_VALUE},
       {"glTexCoordPointer size 5", [&] { glTexCoordPointer(5, GL_FLOAT, 0, four); }, GL_INVALID_VALUE},
@@ -392,20 +400,27 @@ TEST(GlErrors, StackOverflowAtTheStackDepths) {
   glPushMatrix();
   EXPECT_EQ(glGetError(), GLenum(GL_STACK_OVERFLOW));
   EXPECT_EQ(get_int(GL_MODELVIEW_STACK_DEPTH), 32);
-  glMatrixMode(GL_PROJECTION);
-  glPushMatrix();
-  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-  glPushMatrix();
-  EXPECT_EQ(glGetError(), GLenum(GL_STACK_OVERFLOW));
-  EXPECT_EQ(get_int(GL_PROJECTION_STACK_DEPTH), 2);
-  glPopMatrix();
-  glPopMatrix();
-  EXPECT_EQ(glGetError(), GLenum(GL_STACK_UNDERFLOW));
-  glMatrixMode(GL_TEXTURE);
-  glPushMatrix();
-  glPushMatrix();
-  EXPECT_EQ(glGetError(), GLenum(GL_STACK_OVERFLOW));
-  EXPECT_EQ(get_int(GL_TEXTURE_STACK_DEPTH), 2);
+  // Mesa's depths: 32 projection and 10 texture matrices; one more push overflows and
+  // leaves the stack and its top as they were.
+  for (auto [mode, depth_query, depth] : {std::tuple{GLenum(GL_PROJECTION), GLenum(GL_PROJECTION_STACK_DEPTH), 32},
+                                          std::tuple{GLenum(GL_TEXTURE), GLenum(GL_TEXTURE_STACK_DEPTH), 10}}) {
+    glMatrixMode(mode);
+    for (int i = 1; i < depth; ++i) glPushMatrix();
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    EXPECT_EQ(get_int(depth_query), depth);
+    glTranslatef(1, 2, 3);
+    const GLenum matrix = mode == GL_PROJECTION ? GL_PROJECTION_MATRIX : GL_TEXTURE_MATRIX;
+    const V top = get_floats(matrix, 16);
+    glPushMatrix();
+    EXPECT_EQ(glGetError(), GLenum(GL_STACK_OVERFLOW));
+    EXPECT_EQ(get_int(depth_query), depth);
+    EXPECT_EQ(get_floats(matrix, 16), top);
+    for (int i = 1; i < depth; ++i) glPopMatrix();
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    glPopMatrix();
+    EXPECT_EQ(glGetError(), GLenum(GL_STACK_UNDERFLOW));
+    EXPECT_EQ(get_int(depth_query), 1);
+  }
 }
 
 TEST(GlErrors, FirstErrorWinsAndGetErrorClearsIt) {
