@@ -22,6 +22,7 @@ enum class Op : std::uint16_t {
   kClearColor, kClearDepth, kClear, kDepthFunc, kDepthMask, kCullFace, kFrontFace,
   kPolygonMode, kPolygonOffset, kScissor, kPointSize, kLineWidth, kListBase,
   kBindTexture, kTexImage2D, kTexSubImage2D, kTexParameter, kTexEnv,
+  kTexImage1D, kTexSubImage1D, kCopyTexImage, kCopyTexSubImage,
 };
 constexpr bool allowed_in_begin_end(Op op) { return op <= Op::kRetained; }
 
@@ -105,13 +106,24 @@ bool draw_retained(Context& c, const std::shared_ptr<const RetainedBlock>& block
 // for (glBegin, the attributes and glVertex of each element, glEnd).
 void replay_elements(Context& c, const RetainedBlock& block);
 void list_base(Context& c, GLuint base);
-// Texturing (texture.cpp). `rgba` is the unpacked pixel data (width * height RGBA
-// values, rows bottom to top) or null.
+// Texturing (texture.cpp). `dims` is 1 for the glTex*1D commands (GL_TEXTURE_1D, height
+// 1, yoffset 0) and 2 for the 2D ones. `rgba` is the unpacked pixel data (width * height
+// RGBA values, rows bottom to top) or null.
 void bind_texture(Context& c, GLenum target, GLuint name);
-void tex_image_2d(Context& c, GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height,
-                  GLint border, GLenum format, GLenum type, const Vec4* rgba);
-void tex_sub_image_2d(Context& c, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
-                      GLsizei height, GLenum format, GLenum type, const Vec4* rgba);
+void tex_image(Context& c, int dims, GLenum target, GLint level, GLint internal_format, GLsizei width,
+               GLsizei height, GLint border, GLenum format, GLenum type, const Vec4* rgba);
+void tex_sub_image(Context& c, int dims, GLenum target, GLint level, GLint xoffset, GLint yoffset,
+                   GLsizei width, GLsizei height, GLenum format, GLenum type, const Vec4* rgba);
+// glCopyTexImage1D/2D and glCopyTexSubImage1D/2D: the image is the framebuffer's
+// rectangle at window (x, y) (GL 1.1 section 3.8.2).
+void copy_tex_image(Context& c, int dims, GLenum target, GLint level, GLint internal_format, GLint x, GLint y,
+                    GLsizei width, GLsizei height, GLint border);
+void copy_tex_sub_image(Context& c, int dims, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x,
+                        GLint y, GLsizei width, GLsizei height);
+// The colour buffer's window rectangle at (x, y), y up, rows bottom to top, as RGBA in
+// [0, 1], after rendering what is pending (flush.cpp); pixels outside the buffer, whose
+// values GL leaves undefined, read as (0, 0, 0, 0).
+std::vector<Vec4> read_framebuffer(Context& c, GLint x, GLint y, GLsizei width, GLsizei height);
 // `v` holds 4 values for GL_TEXTURE_BORDER_COLOR, else 1; `vector`: a v form.
 void tex_parameter(Context& c, GLenum target, GLenum pname, const float* v, bool vector);
 void tex_env(Context& c, GLenum target, GLenum pname, const float* v, bool vector);

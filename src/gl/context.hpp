@@ -155,6 +155,10 @@ struct TextureLevelState {
 struct TextureObject {
   GLuint name = 0;
   bool bound = false;  // glIsTexture: a name is a texture once it has been bound
+  // GL_TEXTURE_1D or GL_TEXTURE_2D once first bound (0 before, and for the default
+  // textures); binding it to the other target is GL_INVALID_OPERATION (section 3.8.12).
+  // A 1D texture's images are width x 1.
+  GLenum target = 0;
   std::array<TextureLevelState, kMaxTextureLevels> levels;
   GLenum min_filter = GL_NEAREST_MIPMAP_LINEAR, mag_filter = GL_LINEAR;
   GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT;
@@ -317,14 +321,27 @@ struct Context {
   int unpack[6] = {0, 0, 0, 0, 0, 4};
 
   // ---- texturing (tables 6.20 to 6.22)
-  bool texture_1d = false;  // stored; there are no 1D textures, so it never textures
+  bool texture_1d = false;
   bool texture_2d = false;
-  TextureObject default_texture;  // name 0, this context's own
-  std::shared_ptr<TextureObject> bound_texture;  // null: the default texture
+  // Each target's texture 0 is this context's own (default_texture for GL_TEXTURE_2D);
+  // a null binding means that default texture.
+  TextureObject default_texture, default_texture_1d;
+  std::shared_ptr<TextureObject> bound_texture;     // GL_TEXTURE_2D
+  std::shared_ptr<TextureObject> bound_texture_1d;  // GL_TEXTURE_1D
   TextureObject& texture_2d_object() { return bound_texture ? *bound_texture : default_texture; }
+  TextureObject& texture_1d_object() { return bound_texture_1d ? *bound_texture_1d : default_texture_1d; }
+  // The texture bound to `target` (GL_TEXTURE_1D or GL_TEXTURE_2D); null for any other.
+  TextureObject* texture_object(GLenum target) {
+    return target == GL_TEXTURE_2D ? &texture_2d_object() : target == GL_TEXTURE_1D ? &texture_1d_object() : nullptr;
+  }
+  // The texture draws sample: GL_TEXTURE_2D's when it is enabled, else GL_TEXTURE_1D's
+  // when that is (GL 1.1 section 3.8.10), else null.
+  TextureObject* enabled_texture() {
+    return texture_2d ? &texture_2d_object() : texture_1d ? &texture_1d_object() : nullptr;
+  }
   GLenum tex_env_mode = GL_MODULATE;
   Vec4 tex_env_color{0, 0, 0, 0};
-  // True when draws issued now are textured (GL_TEXTURE_2D on, bound texture complete).
+  // True when draws issued now are textured (enabled_texture() is complete).
   bool texturing();
   // Fills s.textures from the texturing state (state.cpp); locks the texture store.
   void attach_textures(DrawState& s);

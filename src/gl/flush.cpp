@@ -248,6 +248,27 @@ void read_color(const Context& c, const ColorTarget& t, int x, int y, float* rgb
 
 }  // namespace
 
+std::vector<Vec4> read_framebuffer(Context& c, GLint x, GLint y, GLsizei width, GLsizei height) {
+  std::vector<Vec4> out(std::size_t(std::max(width, 0)) * std::size_t(std::max(height, 0)), Vec4{0, 0, 0, 0});
+  if (out.empty() || !c.buffer) return out;
+  c.flush();
+  const ColorTarget t = c.color_target();
+  for (GLsizei j = 0; j < height; ++j) {
+    const long long wy = static_cast<long long>(y) + j;
+    if (wy < 0 || wy >= c.height) continue;
+    for (GLsizei i = 0; i < width; ++i) {
+      const long long wx = static_cast<long long>(x) + i;
+      if (wx < 0 || wx >= c.width) continue;
+      float rgba[4] = {0, 0, 0, 0};
+      read_color(c, t, static_cast<int>(wx), static_cast<int>(wy), rgba);
+      // Texture images hold [0, 1] (an unclamped GL_FLOAT buffer may hold more).
+      out[std::size_t(j) * std::size_t(width) + std::size_t(i)] = {clamp01(rgba[0]), clamp01(rgba[1]),
+                                                                   clamp01(rgba[2]), clamp01(rgba[3])};
+    }
+  }
+  return out;
+}
+
 namespace api {
 
 void glClearColor(Context& c, GLclampf r, GLclampf g, GLclampf b, GLclampf a) {

@@ -191,7 +191,9 @@ bool query(Context& c, GLenum pname, Values& out) {
     case GL_MAX_CLIP_PLANES: out.set(Kind::kInt, {0}); break;
     case GL_MAX_TEXTURE_SIZE: out.set(Kind::kInt, {kMaxTextureSize}); break;
     // Texturing
-    case GL_TEXTURE_BINDING_1D: out.set(Kind::kInt, {0}); break;
+    case GL_TEXTURE_BINDING_1D:
+      out.set(Kind::kInt, {double(c.bound_texture_1d ? c.bound_texture_1d->name : 0)});
+      break;
     case GL_TEXTURE_BINDING_2D:
       out.set(Kind::kInt, {double(c.bound_texture ? c.bound_texture->name : 0)});
       break;

@@ -265,16 +265,26 @@ void execute(Context& c, const DisplayList& list) {
       case Op::kLineWidth: line_width(c, f(0)); break;
       case Op::kListBase: list_base(c, a[0]); break;
       case Op::kBindTexture: bind_texture(c, a[0], a[1]); break;
+      case Op::kTexImage1D:
       case Op::kTexImage2D: {
         const Vec4* rgba = a[8] < list.images.size() ? list.images[a[8]]->data() : nullptr;
-        tex_image_2d(c, a[0], i32(1), i32(2), i32(3), i32(4), i32(5), a[6], a[7], rgba);
+        tex_image(c, op == Op::kTexImage1D ? 1 : 2, a[0], i32(1), i32(2), i32(3), i32(4), i32(5), a[6], a[7],
+                  rgba);
         break;
       }
+      case Op::kTexSubImage1D:
       case Op::kTexSubImage2D: {
         const Vec4* rgba = a[8] < list.images.size() ? list.images[a[8]]->data() : nullptr;
-        tex_sub_image_2d(c, a[0], i32(1), i32(2), i32(3), i32(4), i32(5), a[6], a[7], rgba);
+        tex_sub_image(c, op == Op::kTexSubImage1D ? 1 : 2, a[0], i32(1), i32(2), i32(3), i32(4), i32(5), a[6],
+                      a[7], rgba);
         break;
       }
+      case Op::kCopyTexImage:
+        copy_tex_image(c, i32(0), a[1], i32(2), i32(3), i32(4), i32(5), i32(6), i32(7), i32(8));
+        break;
+      case Op::kCopyTexSubImage:
+        copy_tex_sub_image(c, i32(0), a[1], i32(2), i32(3), i32(4), i32(5), i32(6), i32(7), i32(8));
+        break;
       case Op::kTexParameter: {
         const float v[4] = {f(3), f(4), f(5), f(6)};
         tex_parameter(c, a[0], a[1], v, a[2] != 0);

@@ -12,10 +12,9 @@
 #include "effects/sampled_texture.hpp"
 #include "gl/api.hpp"
 #include "gl/commands.hpp"
+#include "gl/pixel_formats.hpp"
 
 namespace softlight::gl {
-
-namespace {
 
 // Components per pixel of an external format, 0 for one not accepted.
 int format_components(GLenum format) {
@@ -56,6 +55,78 @@ int type_bytes(GLenum type) {
       return 0;
   }
 }
+
+ClientImageLayout client_image_layout(const int store[6], GLsizei width, GLenum format, GLenum type) {
+  ClientImageLayout l;
+  const std::size_t n = static_cast<std::size_t>(format_components(format));
+  l.component_bytes = static_cast<std::size_t>(type_bytes(type));
+  l.group_bytes = n * l.component_bytes;
+  l.swap = store[0] != 0 && l.component_bytes > 1;
+  // A row holds ROW_LENGTH groups (or width) and starts at a multiple of the alignment.
+  const std::size_t row_groups = store[2] > 0 ? std::size_t(store[2]) : std::size_t(width);
+  const std::size_t align = static_cast<std::size_t>(store[5]);
+  l.row_bytes = (row_groups * l.group_bytes + align - 1) / align * align;
+  l.first_byte = std::size_t(store[3]) * l.row_bytes + std::size_t(store[4]) * l.group_bytes;
+  return l;
+}
+
+namespace {
+// The bytes of one component in native order.
+template <class T>
+T load(const unsigned char* p, bool swap) {
+  unsigned char b[sizeof(T)];
+  std::memcpy(b, p, sizeof(T));
+  if (swap) std::reverse(b, b + sizeof(T));
+  T v;
+  std::memcpy(&v, b, sizeof(T));
+  return v;
+}
+template <class T>
+void store_bytes(unsigned char* p, bool swap, T v) {
+  unsigned char b[sizeof(T)];
+  std::memcpy(b, &v, sizeof(T));
+  if (swap) std::reverse(b, b + sizeof(T));
+  std::memcpy(p, b, sizeof(T));
+}
+// The nearest value of integer type T to v (halfway rounds up), clamped to T's range.
+// Values computed through normalized ones miss halfway by rounding error: within a
+// relative 1e-12 counts as halfway.
+template <class T>
+T round_to(double v) {
+  const double r = std::floor(v + 0.5 + std::fabs(v) * 1e-12);
+  if (!(r >= double(std::numeric_limits<T>::min()))) return std::numeric_limits<T>::min();
+  if (r >= double(std::numeric_limits<T>::max())) return std::numeric_limits<T>::max();
+  return static_cast<T>(r);
+}
+}  // namespace
+
+double read_raw_component(const unsigned char* p, GLenum type, bool swap) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE: return *p;
+    case GL_BYTE: return static_cast<GLbyte>(*p);
+    case GL_UNSIGNED_SHORT: return load<GLushort>(p, swap);
+    case GL_SHORT: return load<GLshort>(p, swap);
+    case GL_UNSIGNED_INT: return load<GLuint>(p, swap);
+    case GL_INT: return load<GLint>(p, swap);
+    case GL_FLOAT: return load<GLfloat>(p, swap);
+    default: return 0.0;
+  }
+}
+
+void write_raw_component(unsigned char* p, GLenum type, bool swap, double value) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE: *p = round_to<GLubyte>(value); break;
+    case GL_BYTE: *p = static_cast<unsigned char>(round_to<GLbyte>(value)); break;
+    case GL_UNSIGNED_SHORT: store_bytes(p, swap, round_to<GLushort>(value)); break;
+    case GL_SHORT: store_bytes(p, swap, round_to<GLshort>(value)); break;
+    case GL_UNSIGNED_INT: store_bytes(p, swap, round_to<GLuint>(value)); break;
+    case GL_INT: store_bytes(p, swap, round_to<GLint>(value)); break;
+    case GL_FLOAT: store_bytes(p, swap, static_cast<GLfloat>(value)); break;
+    default: break;
+  }
+}
+
+namespace {
 
 // The base format of an internal format (GL 1.1 tables 3.15 and 3.16); false for a
 // value glTexImage2D does not accept. Sized formats keep their base format and are
@@ -145,51 +216,27 @@ bool is_power_of_two_or_zero(GLsizei v) { return (v & (v - 1)) == 0; }
 
 // One component at `p` of `type` as a float (GL 2.1 table 2.9 for the integer types).
 float read_component(const unsigned char* p, GLenum type, bool swap) {
-  unsigned char b[4];
-  const int n = type_bytes(type);
-  std::memcpy(b, p, static_cast<std::size_t>(n));
-  if (swap) std::reverse(b, b + n);
+  const double v = read_raw_component(p, type, swap);
   switch (type) {
-    case GL_UNSIGNED_BYTE:
-      return normalized(static_cast<GLubyte>(b[0]));
-    case GL_BYTE:
-      return normalized(static_cast<GLbyte>(b[0]));
-    case GL_UNSIGNED_SHORT: {
-      GLushort v;
-      std::memcpy(&v, b, 2);
-      return normalized(v);
-    }
-    case GL_SHORT: {
-      GLshort v;
-      std::memcpy(&v, b, 2);
-      return normalized(v);
-    }
-    case GL_UNSIGNED_INT: {
-      GLuint v;
-      std::memcpy(&v, b, 4);
-      return normalized(v);
-    }
-    case GL_INT: {
-      GLint v;
-      std::memcpy(&v, b, 4);
-      return normalized(v);
-    }
-    case GL_FLOAT: {
-      GLfloat v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
-    default:
-      return 0.0f;
+    case GL_UNSIGNED_BYTE: return normalized(static_cast<GLubyte>(v));
+    case GL_BYTE: return normalized(static_cast<GLbyte>(v));
+    case GL_UNSIGNED_SHORT: return normalized(static_cast<GLushort>(v));
+    case GL_SHORT: return normalized(static_cast<GLshort>(v));
+    case GL_UNSIGNED_INT: return normalized(static_cast<GLuint>(v));
+    case GL_INT: return normalized(static_cast<GLint>(v));
+    default: return static_cast<float>(v);
   }
 }
 
-// Validation shared by glTexImage2D and its replay from a display list: the error the
-// call raises, or GL_NO_ERROR.
-GLenum check_tex_image(GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height,
-                       GLint border, GLenum format, GLenum type) {
+// The one target glTexImage{1,2}D and the other commands of `dims` dimensions accept.
+GLenum target_of(int dims) { return dims == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D; }
+
+// Validation shared by glTexImage1D/2D, glCopyTexImage1D/2D and their replay from a
+// display list: the error the call raises, or GL_NO_ERROR. 1D calls pass height 1.
+GLenum check_tex_image(int dims, GLenum target, GLint level, GLint internal_format, GLsizei width,
+                       GLsizei height, GLint border, GLenum format, GLenum type) {
   TextureBaseFormat base;
-  if (target != GL_TEXTURE_2D) return GL_INVALID_ENUM;
+  if (target != target_of(dims)) return GL_INVALID_ENUM;
   if (!format_components(format) || !type_bytes(type)) return GL_INVALID_ENUM;
   if (level < 0 || level > kMaxTextureLevel) return GL_INVALID_VALUE;
   if (!base_format_of(internal_format, base)) return GL_INVALID_VALUE;
@@ -201,9 +248,9 @@ GLenum check_tex_image(GLenum target, GLint level, GLint internal_format, GLsize
   return GL_NO_ERROR;
 }
 
-GLenum check_tex_sub_image_args(GLenum target, GLint level, GLsizei width, GLsizei height, GLenum format,
-                                GLenum type) {
-  if (target != GL_TEXTURE_2D) return GL_INVALID_ENUM;
+GLenum check_tex_sub_image_args(int dims, GLenum target, GLint level, GLsizei width, GLsizei height,
+                                GLenum format, GLenum type) {
+  if (target != target_of(dims)) return GL_INVALID_ENUM;
   if (!format_components(format) || !type_bytes(type)) return GL_INVALID_ENUM;
   if (level < 0 || level > kMaxTextureLevel) return GL_INVALID_VALUE;
   if (width < 0 || height < 0 || width > kMaxTextureSize || height > kMaxTextureSize) return GL_INVALID_VALUE;
@@ -219,21 +266,16 @@ GLenum check_tex_sub_image_args(GLenum target, GLint level, GLsizei width, GLsiz
 std::vector<Vec4> unpack(const Context& c, GLsizei width, GLsizei height, GLenum format, GLenum type,
                          const void* pixels) {
   const std::size_t n = static_cast<std::size_t>(format_components(format));
-  const std::size_t s = static_cast<std::size_t>(type_bytes(type));
-  const bool swap = c.unpack[0] != 0 && s > 1;
-  const std::size_t row_groups = c.unpack[2] > 0 ? std::size_t(c.unpack[2]) : std::size_t(width);
-  const std::size_t align = static_cast<std::size_t>(c.unpack[5]);
-  const std::size_t row_bytes =
-      s >= align ? n * row_groups * s : (s * n * row_groups + align - 1) / align * align;
-  const unsigned char* base = static_cast<const unsigned char*>(pixels) +
-                              std::size_t(c.unpack[3]) * row_bytes + std::size_t(c.unpack[4]) * n * s;
+  const ClientImageLayout layout = client_image_layout(c.unpack, width, format, type);
+  const std::size_t s = layout.component_bytes;
+  const unsigned char* base = static_cast<const unsigned char*>(pixels) + layout.first_byte;
   std::vector<Vec4> out(std::size_t(width) * std::size_t(height));
   for (GLsizei y = 0; y < height; ++y) {
-    const unsigned char* row = base + std::size_t(y) * row_bytes;
+    const unsigned char* row = base + std::size_t(y) * layout.row_bytes;
     for (GLsizei x = 0; x < width; ++x) {
       const unsigned char* g = row + std::size_t(x) * n * s;
       float v[4] = {0, 0, 0, 0};
-      for (std::size_t k = 0; k < n; ++k) v[k] = read_component(g + k * s, type, swap);
+      for (std::size_t k = 0; k < n; ++k) v[k] = read_component(g + k * s, type, layout.swap);
       Vec4 rgba{0, 0, 0, 1};
       switch (format) {
         case GL_RED:
@@ -274,6 +316,12 @@ std::vector<Vec4> unpack(const Context& c, GLsizei width, GLsizei height, GLenum
     }
   }
   return out;
+}
+
+// Whether the rectangle of a glTexSubImage or glCopyTexSubImage lies within the level.
+bool inside_level(const TextureLevelState& l, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height) {
+  return xoffset >= 0 && yoffset >= 0 && std::int64_t(xoffset) + width <= l.image.width &&
+         std::int64_t(yoffset) + height <= l.image.height;
 }
 
 void texture_changed(Context& c, TextureObject& t, bool images) {
@@ -368,22 +416,28 @@ GLenum as_enum(float v) {
 }  // namespace
 
 bool Context::texturing() {
-  if (!texture_2d) return false;
+  TextureObject* t = enabled_texture();
+  if (!t) return false;
   std::lock_guard<std::mutex> lock(list_store->mutex);
-  return complete_texture(texture_2d_object()) != nullptr;
+  return complete_texture(*t) != nullptr;
 }
 
 void Context::attach_textures(DrawState& s) {
-  if (!texture_2d) return;
+  TextureObject* enabled = enabled_texture();
+  if (!enabled) return;
   std::lock_guard<std::mutex> lock(list_store->mutex);
-  TextureObject& t = texture_2d_object();
+  TextureObject& t = *enabled;
+  // An incomplete texture turns texturing off (section 3.8.10), even when the other
+  // target's is complete: the enabled target of highest dimension decides.
   std::shared_ptr<const TextureSource> built = complete_texture(t);
-  if (!built) return;  // an incomplete texture turns texturing off (section 3.8.10)
+  if (!built) return;
   // The draw shares the texture, so deleting or respecifying the object before the
   // frame is rendered leaves what it samples alone.
   s.textures.color.texture = std::move(built);
   s.textures.color.sampler.wrap_s = to_wrap(t.wrap_s);
-  s.textures.color.sampler.wrap_t = to_wrap(t.wrap_t);
+  // A 1D texture is one row: clamping t to it reads that row for any t, which is
+  // sampling by s alone (the same row for every wrap mode of a height-1 image).
+  s.textures.color.sampler.wrap_t = texture_2d ? to_wrap(t.wrap_t) : TextureWrap::kClampToEdge;
   s.textures.color.sampler.min_filter = to_filter(t.min_filter);
   s.textures.color.sampler.mag_filter = to_filter(t.mag_filter);
   // GL_BLEND (constant-colour blending) is not in the engine: it draws as GL_MODULATE.
@@ -393,27 +447,32 @@ void Context::attach_textures(DrawState& s) {
 }
 
 void bind_texture(Context& c, GLenum target, GLuint name) {
-  if (target != GL_TEXTURE_2D) return c.set_error(GL_INVALID_ENUM);
+  if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D) return c.set_error(GL_INVALID_ENUM);
+  std::shared_ptr<TextureObject>& binding = target == GL_TEXTURE_1D ? c.bound_texture_1d : c.bound_texture;
   if (name == 0) {
-    c.bound_texture.reset();
+    binding.reset();
   } else {
     std::lock_guard<std::mutex> lock(c.list_store->mutex);
     TextureStore& store = c.list_store->textures;
+    auto it = store.objects.find(name);
+    if (it != store.objects.end() && it->second->target != 0 && it->second->target != target)
+      return c.set_error(GL_INVALID_OPERATION);
     std::shared_ptr<TextureObject>& slot = store.objects[name];
     if (!slot) {
       slot = std::make_shared<TextureObject>();
       slot->name = name;
     }
     slot->bound = true;
+    slot->target = target;
     store.reserved.erase(name);
-    c.bound_texture = slot;
+    binding = slot;
   }
   c.state_changed();
 }
 
-void tex_image_2d(Context& c, GLenum target, GLint level, GLint internal_format, GLsizei width,
-                  GLsizei height, GLint border, GLenum format, GLenum type, const Vec4* rgba) {
-  if (GLenum e = check_tex_image(target, level, internal_format, width, height, border, format, type))
+void tex_image(Context& c, int dims, GLenum target, GLint level, GLint internal_format, GLsizei width,
+               GLsizei height, GLint border, GLenum format, GLenum type, const Vec4* rgba) {
+  if (GLenum e = check_tex_image(dims, target, level, internal_format, width, height, border, format, type))
     return c.set_error(e);
   TextureBaseFormat base;
   base_format_of(internal_format, base);
@@ -428,21 +487,20 @@ void tex_image_2d(Context& c, GLenum target, GLint level, GLint internal_format,
   if (rgba)
     for (std::size_t i = 0; i < count; ++i) next.image.texels[i] = to_base_format(base, rgba[i]);
   std::lock_guard<std::mutex> lock(c.list_store->mutex);
-  TextureObject& t = c.texture_2d_object();
+  TextureObject& t = *c.texture_object(target);
   t.levels[static_cast<std::size_t>(level)] = std::move(next);
   texture_changed(c, t, true);
 }
 
-void tex_sub_image_2d(Context& c, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
-                      GLsizei height, GLenum format, GLenum type, const Vec4* rgba) {
-  if (GLenum e = check_tex_sub_image_args(target, level, width, height, format, type)) return c.set_error(e);
+void tex_sub_image(Context& c, int dims, GLenum target, GLint level, GLint xoffset, GLint yoffset,
+                   GLsizei width, GLsizei height, GLenum format, GLenum type, const Vec4* rgba) {
+  if (GLenum e = check_tex_sub_image_args(dims, target, level, width, height, format, type))
+    return c.set_error(e);
   std::lock_guard<std::mutex> lock(c.list_store->mutex);
-  TextureObject& t = c.texture_2d_object();
+  TextureObject& t = *c.texture_object(target);
   TextureLevelState& l = t.levels[static_cast<std::size_t>(level)];
   if (!l.specified()) return c.set_error(GL_INVALID_OPERATION);
-  if (xoffset < 0 || yoffset < 0 || std::int64_t(xoffset) + width > l.image.width ||
-      std::int64_t(yoffset) + height > l.image.height)
-    return c.set_error(GL_INVALID_VALUE);
+  if (!inside_level(l, xoffset, yoffset, width, height)) return c.set_error(GL_INVALID_VALUE);
   if (!rgba || width == 0 || height == 0) return;
   for (GLsizei y = 0; y < height; ++y)
     for (GLsizei x = 0; x < width; ++x)
@@ -451,10 +509,37 @@ void tex_sub_image_2d(Context& c, GLenum target, GLint level, GLint xoffset, GLi
   texture_changed(c, t, true);
 }
 
+void copy_tex_image(Context& c, int dims, GLenum target, GLint level, GLint internal_format, GLint x, GLint y,
+                    GLsizei width, GLsizei height, GLint border) {
+  // The framebuffer is read only for a call that succeeds; its pixels are RGBA, so
+  // format and type are those of a valid read.
+  if (GLenum e = check_tex_image(dims, target, level, internal_format, width, height, border, GL_RGBA, GL_FLOAT))
+    return c.set_error(e);
+  const std::vector<Vec4> rgba = read_framebuffer(c, x, y, width, height);
+  tex_image(c, dims, target, level, internal_format, width, height, border, GL_RGBA, GL_FLOAT, rgba.data());
+}
+
+void copy_tex_sub_image(Context& c, int dims, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x,
+                        GLint y, GLsizei width, GLsizei height) {
+  if (GLenum e = check_tex_sub_image_args(dims, target, level, width, height, GL_RGBA, GL_FLOAT))
+    return c.set_error(e);
+  {
+    // The destination is checked before the framebuffer is read (and flushed).
+    std::lock_guard<std::mutex> lock(c.list_store->mutex);
+    const TextureLevelState& l = c.texture_object(target)->levels[static_cast<std::size_t>(level)];
+    if (!l.specified()) return c.set_error(GL_INVALID_OPERATION);
+    if (!inside_level(l, xoffset, yoffset, width, height)) return c.set_error(GL_INVALID_VALUE);
+  }
+  if (width == 0 || height == 0) return;
+  const std::vector<Vec4> rgba = read_framebuffer(c, x, y, width, height);
+  tex_sub_image(c, dims, target, level, xoffset, yoffset, width, height, GL_RGBA, GL_FLOAT, rgba.data());
+}
+
 void tex_parameter(Context& c, GLenum target, GLenum pname, const float* v, bool vector) {
-  if (target != GL_TEXTURE_2D) return c.set_error(GL_INVALID_ENUM);
+  TextureObject* object = c.texture_object(target);
+  if (!object) return c.set_error(GL_INVALID_ENUM);
   std::lock_guard<std::mutex> lock(c.list_store->mutex);
-  TextureObject& t = c.texture_2d_object();
+  TextureObject& t = *object;
   switch (pname) {
     case GL_TEXTURE_MIN_FILTER: {
       const GLenum f = as_enum(v[0]);
@@ -519,9 +604,10 @@ GLint color_to_int(float v) {
 // A texture parameter as up to four floats; `color` says whether integer queries
 // convert it as a colour. False for an unknown target or parameter.
 bool tex_parameter_values(Context& c, GLenum target, GLenum pname, float* out, int& count, bool& color) {
-  if (target != GL_TEXTURE_2D) return false;
+  const TextureObject* object = c.texture_object(target);
+  if (!object) return false;
   std::lock_guard<std::mutex> lock(c.list_store->mutex);
-  const TextureObject& t = c.texture_2d_object();
+  const TextureObject& t = *object;
   count = 1;
   color = false;
   switch (pname) {
@@ -556,7 +642,8 @@ bool tex_parameter_values(Context& c, GLenum target, GLenum pname, float* out, i
 }
 
 bool tex_level_parameter_value(Context& c, GLenum target, GLint level, GLenum pname, GLint& out) {
-  if (target != GL_TEXTURE_2D) {
+  const TextureObject* object = c.texture_object(target);
+  if (!object) {
     c.set_error(GL_INVALID_ENUM);
     return false;
   }
@@ -565,7 +652,7 @@ bool tex_level_parameter_value(Context& c, GLenum target, GLint level, GLenum pn
     return false;
   }
   std::lock_guard<std::mutex> lock(c.list_store->mutex);
-  const TextureLevelState& l = c.texture_2d_object().levels[static_cast<std::size_t>(level)];
+  const TextureLevelState& l = object->levels[static_cast<std::size_t>(level)];
   switch (pname) {
     case GL_TEXTURE_WIDTH:
       out = l.image.width;
@@ -644,10 +731,11 @@ void glDeleteTextures(Context& c, GLsizei n, const GLuint* textures) {
       const GLuint name = textures[i];
       if (name == 0) continue;  // silently ignored
       // A deleted texture that is bound reverts the binding to 0 (section 3.8.12).
-      if (c.bound_texture && c.bound_texture->name == name) {
-        c.bound_texture.reset();
-        unbound = true;
-      }
+      for (std::shared_ptr<TextureObject>* binding : {&c.bound_texture, &c.bound_texture_1d})
+        if (*binding && (*binding)->name == name) {
+          binding->reset();
+          unbound = true;
+        }
       store.objects.erase(name);
       store.reserved.erase(name);
     }
@@ -668,43 +756,95 @@ GLboolean glIsTexture(Context& c, GLuint texture) {
   return it != c.list_store->textures.objects.end() && it->second->bound ? GL_TRUE : GL_FALSE;
 }
 
-void glTexImage2D(Context& c, GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
-                  GLint border, GLenum format, GLenum type, const GLvoid* pixels) {
-  // The pixels are unpacked once, with the unpack state current now, for the list
-  // being compiled and for executing (GL 2.1 section 5.4).
+namespace {
+
+// glTexImage1D/2D: the pixels are unpacked once, with the unpack state current now,
+// for the list being compiled and for executing (GL 2.1 section 5.4).
+void tex_image_call(Context& c, int dims, GLenum target, GLint level, GLint internalformat, GLsizei width,
+                    GLsizei height, GLint border, GLenum format, GLenum type, const GLvoid* pixels) {
   std::shared_ptr<const std::vector<Vec4>> rgba;
   if (pixels && width > 0 && height > 0 &&
-      check_tex_image(target, level, internalformat, width, height, border, format, type) == GL_NO_ERROR)
+      check_tex_image(dims, target, level, internalformat, width, height, border, format, type) == GL_NO_ERROR)
     rgba = std::make_shared<const std::vector<Vec4>>(unpack(c, width, height, format, type, pixels));
   if (c.recording()) {
     const std::uint32_t image = record_image(c, rgba);
-    record(c, Op::kTexImage2D,
+    record(c, dims == 1 ? Op::kTexImage1D : Op::kTexImage2D,
            {W(target), W(static_cast<std::uint32_t>(level)), W(static_cast<std::uint32_t>(internalformat)),
             W(static_cast<std::uint32_t>(width)), W(static_cast<std::uint32_t>(height)),
             W(static_cast<std::uint32_t>(border)), W(format), W(type), W(image)});
     if (!c.executing()) return;
   }
-  tex_image_2d(c, target, level, internalformat, width, height, border, format, type,
-               rgba ? rgba->data() : nullptr);
+  tex_image(c, dims, target, level, internalformat, width, height, border, format, type,
+            rgba ? rgba->data() : nullptr);
 }
 
-void glTexSubImage2D(Context& c, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
-                     GLsizei height, GLenum format, GLenum type, const GLvoid* pixels) {
+void tex_sub_image_call(Context& c, int dims, GLenum target, GLint level, GLint xoffset, GLint yoffset,
+                        GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid* pixels) {
   std::shared_ptr<const std::vector<Vec4>> rgba;
   if (pixels && width > 0 && height > 0 &&
-      check_tex_sub_image_args(target, level, width, height, format, type) == GL_NO_ERROR &&
+      check_tex_sub_image_args(dims, target, level, width, height, format, type) == GL_NO_ERROR &&
       std::size_t(width) * std::size_t(height) <= kMaxTextureTexels)
     rgba = std::make_shared<const std::vector<Vec4>>(unpack(c, width, height, format, type, pixels));
   if (c.recording()) {
     const std::uint32_t image = record_image(c, rgba);
-    record(c, Op::kTexSubImage2D,
+    record(c, dims == 1 ? Op::kTexSubImage1D : Op::kTexSubImage2D,
            {W(target), W(static_cast<std::uint32_t>(level)), W(static_cast<std::uint32_t>(xoffset)),
             W(static_cast<std::uint32_t>(yoffset)), W(static_cast<std::uint32_t>(width)),
             W(static_cast<std::uint32_t>(height)), W(format), W(type), W(image)});
     if (!c.executing()) return;
   }
-  tex_sub_image_2d(c, target, level, xoffset, yoffset, width, height, format, type,
-                   rgba ? rgba->data() : nullptr);
+  tex_sub_image(c, dims, target, level, xoffset, yoffset, width, height, format, type,
+                rgba ? rgba->data() : nullptr);
+}
+
+}  // namespace
+
+void glTexImage1D(Context& c, GLenum target, GLint level, GLint internalformat, GLsizei width, GLint border,
+                  GLenum format, GLenum type, const GLvoid* pixels) {
+  tex_image_call(c, 1, target, level, internalformat, width, 1, border, format, type, pixels);
+}
+void glTexImage2D(Context& c, GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
+                  GLint border, GLenum format, GLenum type, const GLvoid* pixels) {
+  tex_image_call(c, 2, target, level, internalformat, width, height, border, format, type, pixels);
+}
+void glTexSubImage1D(Context& c, GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format,
+                     GLenum type, const GLvoid* pixels) {
+  tex_sub_image_call(c, 1, target, level, xoffset, 0, width, 1, format, type, pixels);
+}
+void glTexSubImage2D(Context& c, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
+                     GLsizei height, GLenum format, GLenum type, const GLvoid* pixels) {
+  tex_sub_image_call(c, 2, target, level, xoffset, yoffset, width, height, format, type, pixels);
+}
+
+void glCopyTexImage1D(Context& c, GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
+                      GLsizei width, GLint border) {
+  SL_RECORD(Op::kCopyTexImage, W(1u), W(target), W(static_cast<std::uint32_t>(level)), W(internalformat),
+            W(static_cast<std::uint32_t>(x)), W(static_cast<std::uint32_t>(y)),
+            W(static_cast<std::uint32_t>(width)), W(1u), W(static_cast<std::uint32_t>(border)));
+  copy_tex_image(c, 1, target, level, static_cast<GLint>(internalformat), x, y, width, 1, border);
+}
+void glCopyTexImage2D(Context& c, GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
+                      GLsizei width, GLsizei height, GLint border) {
+  SL_RECORD(Op::kCopyTexImage, W(2u), W(target), W(static_cast<std::uint32_t>(level)), W(internalformat),
+            W(static_cast<std::uint32_t>(x)), W(static_cast<std::uint32_t>(y)),
+            W(static_cast<std::uint32_t>(width)), W(static_cast<std::uint32_t>(height)),
+            W(static_cast<std::uint32_t>(border)));
+  copy_tex_image(c, 2, target, level, static_cast<GLint>(internalformat), x, y, width, height, border);
+}
+void glCopyTexSubImage1D(Context& c, GLenum target, GLint level, GLint xoffset, GLint x, GLint y,
+                         GLsizei width) {
+  SL_RECORD(Op::kCopyTexSubImage, W(1u), W(target), W(static_cast<std::uint32_t>(level)),
+            W(static_cast<std::uint32_t>(xoffset)), W(0u), W(static_cast<std::uint32_t>(x)),
+            W(static_cast<std::uint32_t>(y)), W(static_cast<std::uint32_t>(width)), W(1u));
+  copy_tex_sub_image(c, 1, target, level, xoffset, 0, x, y, width, 1);
+}
+void glCopyTexSubImage2D(Context& c, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x,
+                         GLint y, GLsizei width, GLsizei height) {
+  SL_RECORD(Op::kCopyTexSubImage, W(2u), W(target), W(static_cast<std::uint32_t>(level)),
+            W(static_cast<std::uint32_t>(xoffset)), W(static_cast<std::uint32_t>(yoffset)),
+            W(static_cast<std::uint32_t>(x)), W(static_cast<std::uint32_t>(y)),
+            W(static_cast<std::uint32_t>(width)), W(static_cast<std::uint32_t>(height)));
+  copy_tex_sub_image(c, 2, target, level, xoffset, yoffset, x, y, width, height);
 }
 
 namespace {

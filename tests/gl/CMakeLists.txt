@@ -9,6 +9,7 @@ softlight_test(gl_test gl
   polygon_offset_test.cpp
   render_test.cpp
   retained_lists_test.cpp
+  texture_1d_copy_test.cpp
   texture_test.cpp)
 target_link_libraries(gl_test PRIVATE softlight::gl)
 

@@ -18,6 +18,9 @@ namespace {
 
 using Rgba = std::array<int, 4>;
 
+// GL_TEXTURE_3D (GL 1.2): a target GL 1.1 does not have.
+constexpr GLenum kTexture3d = 0x806F;
+
 GLint get_int(GLenum pname) {
   GLint v = -999;
   glGetIntegerv(pname, &v);
@@ -286,7 +289,7 @@ TEST_F(TextureFixture, ErrorsChangeNothing) {
       {"glTexSubImage2D past width", [&] { glTexSubImage2D(GL_TEXTURE_2D, 0, 3, 0, 2, 1, GL_RGBA, GL_UNSIGNED_BYTE, px); }, GL_INVALID_VALUE},
       {"glTexSubImage2D past height", [&] { glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 1, 1, 4, GL_RGBA, GL_UNSIGNED_BYTE, px); }, GL_INVALID_VALUE},
       {"glTexSubImage2D width < 0", [&] { glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, -1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px); }, GL_INVALID_VALUE},
-      {"glTexParameteri target", [] { glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_NEAREST); }, GL_INVALID_ENUM},
+      {"glTexParameteri target", [] { glTexParameteri(kTexture3d, GL_TEXTURE_MIN_FILTER, GL_NEAREST); }, GL_INVALID_ENUM},
       {"glTexParameteri pname", [] { glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WIDTH, 1); }, GL_INVALID_ENUM},
       {"glTexParameteri min value", [] { glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_REPEAT); }, GL_INVALID_ENUM},
       {"glTexParameteri mag mipmap", [] { glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR_MIPMAP_LINEAR); }, GL_INVALID_ENUM},
@@ -294,7 +297,7 @@ TEST_F(TextureFixture, ErrorsChangeNothing) {
       {"glTexParameterf fractional enum", [] { glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT + 0.5f); }, GL_INVALID_ENUM},
       {"glTexParameterf border colour", [] { glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, 1); }, GL_INVALID_ENUM},
       {"glTexParameterfv target", [&] { glTexParameterfv(GL_TEXTURE_ENV, GL_TEXTURE_BORDER_COLOR, fv); }, GL_INVALID_ENUM},
-      {"glGetTexParameteriv target", [&] { glGetTexParameteriv(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, iv); }, GL_INVALID_ENUM},
+      {"glGetTexParameteriv target", [&] { glGetTexParameteriv(kTexture3d, GL_TEXTURE_MIN_FILTER, iv); }, GL_INVALID_ENUM},
       {"glGetTexParameterfv pname", [&] { glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_ENV_MODE, out); }, GL_INVALID_ENUM},
       {"glGetTexLevelParameteriv target", [&] { glGetTexLevelParameteriv(GL_TEXTURE_ENV, 0, GL_TEXTURE_WIDTH, iv); }, GL_INVALID_ENUM},
       {"glGetTexLevelParameteriv level -1", [&] { glGetTexLevelParameteriv(GL_TEXTURE_2D, -1, GL_TEXTURE_WIDTH, iv); }, GL_INVALID_VALUE},
@@ -306,7 +309,8 @@ TEST_F(TextureFixture, ErrorsChangeNothing) {
       {"glTexEnvf colour", [] { glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, 0.5f); }, GL_INVALID_ENUM},
       {"glGetTexEnviv target", [&] { glGetTexEnviv(GL_TEXTURE_2D, GL_TEXTURE_ENV_MODE, iv); }, GL_INVALID_ENUM},
       {"glGetTexEnvfv pname", [&] { glGetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_WRAP_S, out); }, GL_INVALID_ENUM},
-      {"glBindTexture 1D", [] { glBindTexture(GL_TEXTURE_1D, 4); }, GL_INVALID_ENUM},
+      {"glBindTexture 2D object to 1D", [] { glBindTexture(GL_TEXTURE_1D, 9); }, GL_INVALID_OPERATION},
+      {"glBindTexture 3D", [] { glBindTexture(kTexture3d, 4); }, GL_INVALID_ENUM},
       {"glBindTexture target", [] { glBindTexture(GL_TEXTURE_ENV, 4); }, GL_INVALID_ENUM},
       {"glGenTextures n < 0", [&] { glGenTextures(-1, &name); }, GL_INVALID_VALUE},
       {"glDeleteTextures n < 0", [&] { glDeleteTextures(-1, &name); }, GL_INVALID_VALUE},
