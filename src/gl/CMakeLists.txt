@@ -6,6 +6,7 @@ softlight_layer(gl
   flush.cpp
   get.cpp
   glu.cpp
+  glu_mipmap.cpp
   glu_quadrics.cpp
   lists.cpp
   matrix.cpp

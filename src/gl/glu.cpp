@@ -5,10 +5,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <string_view>
 
 #include "gl/api.hpp"
 #include "gl/glu_quadric.hpp"
-
 
 namespace softlight::gl::api {
 
@@ -158,32 +158,128 @@ GLint gluUnProject(GLdouble winX, GLdouble winY, GLdouble winZ, const GLdouble* 
   return GL_TRUE;
 }
 
+namespace {
+
+// Errors GLU 1.3 names beyond <GL/gl.h>'s GL 1.1 ones: later GL errors, and the
+// tessellator's (GLU_TESS_ERROR1..6) and NURBS renderer's (GLU_NURBS_ERROR1..37)
+// numbered errors.
+constexpr GLenum kGlInvalidFramebufferOperation = 0x0506;
+constexpr GLenum kGlTableTooLarge = 0x8031;
+constexpr GLenum kGluTessError1 = 100151;
+constexpr GLenum kGluNurbsError1 = 100251;
+
+// The text of each error, as Mesa's libGLU 9 gives it (tests/gl/glu_test.cpp checks
+// this table against that library).
+constexpr const char* kTessErrors[] = {
+    "gluTessBeginPolygon() must precede a gluTessEndPolygon()",
+    "gluTessBeginContour() must precede a gluTessEndContour()",
+    "gluTessEndPolygon() must follow a gluTessBeginPolygon()",
+    "gluTessEndContour() must follow a gluTessBeginContour()",
+    "a coordinate is too large",
+    "need combine callback",
+};
+constexpr const char* kNurbsErrors[] = {
+    "spline order un-supported",
+    "too few knots",
+    "valid knot range is empty",
+    "decreasing knot sequence knot",
+    "knot multiplicity greater than order of spline",
+    "gluEndCurve() must follow gluBeginCurve()",
+    "gluBeginCurve() must precede gluEndCurve()",
+    "missing or extra geometric data",
+    "can't draw piecewise linear trimming curves",
+    "missing or extra domain data",
+    "missing or extra domain data",
+    "gluEndTrim() must precede gluEndSurface()",
+    "gluBeginSurface() must precede gluEndSurface()",
+    "curve of improper type passed as trim curve",
+    "gluBeginSurface() must precede gluBeginTrim()",
+    "gluEndTrim() must follow gluBeginTrim()",
+    "gluBeginTrim() must precede gluEndTrim()",
+    "invalid or missing trim curve",
+    "gluBeginTrim() must precede gluPwlCurve()",
+    "piecewise linear trimming curve referenced twice",
+    "piecewise linear trimming curve and nurbs curve mixed",
+    "improper usage of trim data type",
+    "nurbs curve referenced twice",
+    "nurbs curve and piecewise linear trimming curve mixed",
+    "nurbs surface referenced twice",
+    "invalid property",
+    "gluEndSurface() must follow gluBeginSurface()",
+    "intersecting or misoriented trim curves",
+    "intersecting trim curves",
+    "UNUSED",
+    "unconnected trim curves",
+    "unknown knot error",
+    "negative vertex count encountered",
+    "negative byte-stride encounteed",
+    "unknown type descriptor",
+    "null control point reference",
+    "duplicate point on piecewise linear trimming curve",
+};
+
+const GLubyte* text(const char* s) { return reinterpret_cast<const GLubyte*>(s); }
+
+}  // namespace
+
 const GLubyte* gluErrorString(GLenum error) {
-  const char* s = nullptr;
+  constexpr GLenum kTessCount = sizeof kTessErrors / sizeof kTessErrors[0];
+  constexpr GLenum kNurbsCount = sizeof kNurbsErrors / sizeof kNurbsErrors[0];
+  if (error >= kGluTessError1 && error < kGluTessError1 + kTessCount) return text(kTessErrors[error - kGluTessError1]);
+  if (error >= kGluNurbsError1 && error < kGluNurbsError1 + kNurbsCount)
+    return text(kNurbsErrors[error - kGluNurbsError1]);
   switch (error) {
-    case GL_NO_ERROR: s = "no error"; break;
-    case GL_INVALID_ENUM: s = "invalid enumerant"; break;
-    case GL_INVALID_VALUE: s = "invalid value"; break;
-    case GL_INVALID_OPERATION: s = "invalid operation"; break;
-    case GL_STACK_OVERFLOW: s = "stack overflow"; break;
-    case GL_STACK_UNDERFLOW: s = "stack underflow"; break;
-    case GL_OUT_OF_MEMORY: s = "out of memory"; break;
-    case GLU_INVALID_ENUM: s = "invalid enumerant"; break;
-    case GLU_INVALID_VALUE: s = "invalid value"; break;
-    case GLU_OUT_OF_MEMORY: s = "out of memory"; break;
-    case GLU_INCOMPATIBLE_GL_VERSION: s = "incompatible gl version"; break;
-    case GLU_INVALID_OPERATION: s = "invalid operation"; break;
+    case GL_NO_ERROR: return text("no error");
+    case GL_INVALID_ENUM:
+    case GLU_INVALID_ENUM: return text("invalid enumerant");
+    case GL_INVALID_VALUE:
+    case GLU_INVALID_VALUE: return text("invalid value");
+    case GL_INVALID_OPERATION:
+    case GLU_INVALID_OPERATION: return text("invalid operation");
+    case GL_STACK_OVERFLOW: return text("stack overflow");
+    case GL_STACK_UNDERFLOW: return text("stack underflow");
+    case GL_OUT_OF_MEMORY:
+    case GLU_OUT_OF_MEMORY: return text("out of memory");
+    case kGlInvalidFramebufferOperation: return text("invalid framebuffer operation");
+    case kGlTableTooLarge: return text("table too large");
+    case GLU_INCOMPATIBLE_GL_VERSION: return text("incompatible gl version");
     default: return nullptr;
   }
-  return reinterpret_cast<const GLubyte*>(s);
 }
 
 const GLubyte* gluGetString(GLenum name) {
   switch (name) {
-    case GLU_VERSION: return reinterpret_cast<const GLubyte*>("1.3 softlight 0.1");
-    case GLU_EXTENSIONS: return reinterpret_cast<const GLubyte*>("");
+    case GLU_VERSION: return text("1.3");
+    // GLU's own extensions (the NURBS tessellator's and object-space tessellation's
+    // additions) are not implemented.
+    case GLU_EXTENSIONS: return text("");
     default: return nullptr;
   }
+}
+
+// GLU 1.3 section 2: true when extName is one of the space-separated names of
+// extString, whole (a name that is only a prefix or part of another does not match).
+GLboolean gluCheckExtension(const GLubyte* extName, const GLubyte* extString) {
+  if (!extName || !extString) return GL_FALSE;
+  const std::string_view name(reinterpret_cast<const char*>(extName));
+  std::string_view rest(reinterpret_cast<const char*>(extString));
+  if (name.empty() || name.find(' ') != std::string_view::npos) return GL_FALSE;
+  while (!rest.empty()) {
+    const std::size_t end = rest.find(' ');
+    if (rest.substr(0, end) == name) return GL_TRUE;
+    if (end == std::string_view::npos) break;
+    rest.remove_prefix(end + 1);
+  }
+  return GL_FALSE;
+}
+
+// GLU 1.3 section 4.1: the projection that maps the delX x delY window region centred on
+// (x, y) onto the whole viewport, multiplied onto the current matrix. A region of no
+// positive size leaves the matrix unchanged.
+void gluPickMatrix(GLdouble x, GLdouble y, GLdouble delX, GLdouble delY, GLint* viewport) {
+  if (!viewport || !(delX > 0) || !(delY > 0)) return;
+  ::glTranslated((viewport[2] - 2 * (x - viewport[0])) / delX, (viewport[3] - 2 * (y - viewport[1])) / delY, 0);
+  ::glScaled(viewport[2] / delX, viewport[3] / delY, 1);
 }
 
 // ---------------------------------------------------------------------------------------

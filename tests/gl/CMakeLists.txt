@@ -4,6 +4,7 @@
 softlight_test(gl_test gl
   c_usage.c
   conformance_test.cpp
+  glu_test.cpp
   lists_test.cpp
   osmesa_test.cpp
   polygon_offset_test.cpp
