@@ -68,6 +68,11 @@ set(mesa_programs
   texture_sphere_mipmap
   texture_decal_matrix
   polygon_offset
+  texture_1d_strip
+  glu_build_mipmaps_npot
+  glu_pick_matrix
+  copy_tex_image
+  quadrics_textured
 )
 
 add_executable(mesa_compare mesa_compare.cpp)
@@ -113,12 +118,32 @@ foreach(program IN LISTS mesa_programs)
     ENVIRONMENT "${SOFTLIGHT_TEST_ENVIRONMENT}")
 endforeach()
 
+# gluErrorString and gluGetString as text: the program built against Mesa's libGLU and
+# the one built against softlight must print the same lines.
+mesa_program_target(mesa_glu_strings_with_mesa programs/glu_strings.c)
+target_include_directories(mesa_glu_strings_with_mesa PRIVATE ${SOFTLIGHT_MESA_INCLUDE_DIR})
+target_link_libraries(mesa_glu_strings_with_mesa PRIVATE ${SOFTLIGHT_MESA_GLU_LIBRARY})
+if(TARGET softlight_gl)
+  mesa_program_target(mesa_glu_strings_with_softlight programs/glu_strings.c)
+  target_include_directories(mesa_glu_strings_with_softlight BEFORE PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(mesa_glu_strings_with_softlight PRIVATE softlight_gl)
+  add_test(NAME mesa.glu_strings
+    COMMAND ${CMAKE_COMMAND} -DMESA=$<TARGET_FILE:mesa_glu_strings_with_mesa>
+      -DSOFTLIGHT=$<TARGET_FILE:mesa_glu_strings_with_softlight> -DOUT=${mesa_output_dir}/glu_strings
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_output.cmake)
+  set_tests_properties(mesa.glu_strings PROPERTIES LABELS mesa TIMEOUT 60
+    ENVIRONMENT "${SOFTLIGHT_TEST_ENVIRONMENT}")
+endif()
+
 # cmake/packaging.cmake runs the programs built against Mesa once more on the
 # libOSMesa.so.8 it builds, as an unchanged OSMesa binary would run.
 set_property(GLOBAL PROPERTY SOFTLIGHT_MESA_PROGRAMS ${mesa_programs})
 
 # All comparison programs and the driver, for building just these tests.
-set(mesa_targets mesa_compare)
+set(mesa_targets mesa_compare mesa_glu_strings_with_mesa)
+if(TARGET softlight_gl)
+  list(APPEND mesa_targets mesa_glu_strings_with_softlight)
+endif()
 foreach(program IN LISTS mesa_programs)
   list(APPEND mesa_targets mesa_${program}_with_mesa)
   if(TARGET softlight_gl)
