@@ -165,7 +165,7 @@ DrawState Context::make_draw_state() const {
 }
 
 std::uint32_t Context::draw_state_index() {
-  if (texture_2d) {
+  if (texture_2d || texture_1d) {
     const std::uint64_t generation = list_store->textures.generation.load(std::memory_order_relaxed);
     if (generation != snapshot_texture_generation) {
       snapshot_texture_generation = generation;
@@ -201,7 +201,7 @@ void enable(Context& c, GLenum cap, bool on) {
     case GL_CULL_FACE: c.cull_face = on; break;
     case GL_SCISSOR_TEST: c.scissor_test = on; break;
     case GL_TEXTURE_2D: c.texture_2d = on; break;
-    case GL_TEXTURE_1D: c.texture_1d = on; return;
+    case GL_TEXTURE_1D: c.texture_1d = on; break;
     case GL_DITHER: c.dither = on; return;
     case GL_POLYGON_OFFSET_FILL: c.polygon_offset_fill = on; break;
     case GL_POLYGON_OFFSET_LINE: c.polygon_offset_line = on; return;

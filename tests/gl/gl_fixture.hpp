@@ -47,6 +47,23 @@ struct GlContext {
   }
 };
 
+// Single-value queries; -999 where the call wrote nothing.
+inline GLint get_integer(GLenum pname) {
+  GLint v = -999;
+  glGetIntegerv(pname, &v);
+  return v;
+}
+inline GLint tex_parameter_of(GLenum target, GLenum pname) {
+  GLint v = -999;
+  glGetTexParameteriv(target, pname, &v);
+  return v;
+}
+inline GLint tex_level_parameter_of(GLenum target, GLint level, GLenum pname) {
+  GLint v = -999;
+  glGetTexLevelParameteriv(target, level, pname, &v);
+  return v;
+}
+
 inline std::array<int, 4> rgb255(float r, float g, float b, float a = 1) {
   auto q = [](float v) { return static_cast<int>(v * 255.0f + 0.5f); };
   return {q(r), q(g), q(b), q(a)};

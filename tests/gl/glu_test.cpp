@@ -69,15 +69,9 @@ struct GluFixture : ::testing::Test {
     glGetDoublev(GL_PROJECTION_MATRIX, m.data());
     return m;
   }
-  GLint get_int(GLenum pname) {
-    GLint v = -999;
-    glGetIntegerv(pname, &v);
-    return v;
-  }
-  GLint level_param(GLenum target, GLint level, GLenum pname) {
-    GLint v = -999;
-    glGetTexLevelParameteriv(target, level, pname, &v);
-    return v;
+  static GLint get_int(GLenum pname) { return get_integer(pname); }
+  static GLint level_param(GLenum target, GLint level, GLenum pname) {
+    return tex_level_parameter_of(target, level, pname);
   }
 };
 

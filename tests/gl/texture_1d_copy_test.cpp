@@ -16,21 +16,9 @@ const Rgba kRed{255, 0, 0, 255}, kGreen{0, 255, 0, 255}, kBlue{0, 0, 255, 255}, 
 // Four texels: red, green, blue, white.
 const GLubyte kRow[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
 
-GLint get_int(GLenum pname) {
-  GLint v = -999;
-  glGetIntegerv(pname, &v);
-  return v;
-}
-GLint level_param(GLenum target, GLint level, GLenum pname) {
-  GLint v = -999;
-  glGetTexLevelParameteriv(target, level, pname, &v);
-  return v;
-}
-GLint tex_param(GLenum target, GLenum pname) {
-  GLint v = -999;
-  glGetTexParameteriv(target, pname, &v);
-  return v;
-}
+GLint get_int(GLenum pname) { return get_integer(pname); }
+GLint level_param(GLenum target, GLint level, GLenum pname) { return tex_level_parameter_of(target, level, pname); }
+GLint tex_param(GLenum target, GLenum pname) { return tex_parameter_of(target, pname); }
 
 struct Texture1dFixture : ::testing::Test {
   GlContext gl{16, 16};
@@ -148,6 +136,37 @@ TEST_F(Texture1dFixture, TwoDimensionalWinsOverOneDimensional) {
   glColor3f(1, 1, 1);
   window_quad(0, 1);
   expect_columns({kWhite, kWhite, kWhite, kWhite}, "none");
+}
+
+// Enabling or disabling GL_TEXTURE_1D, and changing the 1D texture, between two draws
+// of one frame changes the second draw only.
+TEST_F(Texture1dFixture, ChangesBetweenDrawsOfOneFrameApplyToTheNextDraw) {
+  row_texture();
+  glColor3f(1, 1, 1);
+  auto column_quad = [](float x0) {
+    glBegin(GL_QUADS);
+    glTexCoord1f(0);
+    glVertex2f(x0, 0);
+    glTexCoord1f(0);
+    glVertex2f(x0 + 4, 0);
+    glTexCoord1f(0);
+    glVertex2f(x0 + 4, 16);
+    glTexCoord1f(0);
+    glVertex2f(x0, 16);
+    glEnd();
+  };
+  column_quad(0);  // untextured: white
+  glEnable(GL_TEXTURE_1D);
+  column_quad(4);  // texel 0: red
+  const GLubyte green[4] = {0, 255, 0, 255};
+  glTexSubImage1D(GL_TEXTURE_1D, 0, 0, 1, GL_RGBA, GL_UNSIGNED_BYTE, green);
+  column_quad(8);  // texel 0 is now green
+  glDisable(GL_TEXTURE_1D);
+  column_quad(12);  // white again
+  EXPECT_EQ(gl.rgba(2, 8), kWhite);
+  EXPECT_EQ(gl.rgba(6, 8), kRed);
+  EXPECT_EQ(gl.rgba(10, 8), kGreen);
+  EXPECT_EQ(gl.rgba(14, 8), kWhite);
 }
 
 TEST_F(Texture1dFixture, SubImageAndMipmaps) {
