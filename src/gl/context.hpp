@@ -334,6 +334,9 @@ struct Context {
   TextureObject* texture_object(GLenum target) {
     return target == GL_TEXTURE_2D ? &texture_2d_object() : target == GL_TEXTURE_1D ? &texture_1d_object() : nullptr;
   }
+  // The proxy images of GL_PROXY_TEXTURE_1D ([0]) and GL_PROXY_TEXTURE_2D ([1]): sizes
+  // and formats only (GL 1.1 section 3.8.1), all 0 where a request did not fit.
+  std::array<TextureLevelState, kMaxTextureLevels> proxy_levels[2];
   // The texture draws sample: GL_TEXTURE_2D's when it is enabled, else GL_TEXTURE_1D's
   // when that is (GL 1.1 section 3.8.10), else null.
   TextureObject* enabled_texture() {

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <vector>
 
 #include "gl/api.hpp"
@@ -170,8 +171,14 @@ int nearest_power_of_two(int v, int limit) {
 // for a 1D texture), with glTexImage1D or 2D. The unpack state is set to tightly
 // packed data around the calls and restored after.
 GLint specify_levels(int dims, GLenum target, GLint internal_format, Image level, GLenum format, GLenum type) {
-  int saved[6];
-  pixel_store(false, saved);
+  // Restores the caller's unpack state however this returns.
+  struct SavedUnpack {
+    int store[6];
+    SavedUnpack() { pixel_store(false, store); }
+    ~SavedUnpack() {
+      for (int i = 0; i < 6; ++i) ::glPixelStorei(kUnpack[i], store[i]);
+    }
+  } saved;
   const int packed[6] = {0, 0, 0, 0, 0, 1};
   for (int i = 0; i < 6; ++i) ::glPixelStorei(kUnpack[i], packed[i]);
   std::vector<unsigned char> bytes;
@@ -189,7 +196,6 @@ GLint specify_levels(int dims, GLenum target, GLint internal_format, Image level
     level = read_image(packed, level.width, level.height, format, type, bytes.data());
     level = scale(level, std::max(1, level.width / 2), std::max(1, level.height / 2));
   }
-  for (int i = 0; i < 6; ++i) ::glPixelStorei(kUnpack[i], saved[i]);
   return 0;
 }
 
@@ -201,16 +207,21 @@ GLint build_mipmaps(int dims, GLenum target, GLint internal_format, GLsizei widt
   GLint max_size = kMaxTextureSide;
   ::glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
   int w = nearest_power_of_two(width, max_size), h = dims == 1 ? 1 : nearest_power_of_two(height, max_size);
-  // Halve both sides until the image is one GL accepts (the role GLU gives proxy
-  // textures, which this GL does not have).
+  // Halve both sides until the image is one GL accepts (what GL_PROXY_TEXTURE_2D would
+  // answer for it).
   while (std::size_t(w) * std::size_t(h) > kMaxTextureTexels) {
     w = std::max(1, w / 2);
     h = std::max(1, h / 2);
   }
   int store[6];
   pixel_store(false, store);
-  const Image source = read_image(store, width, height, format, type, data);
-  return specify_levels(dims, target, internal_format, scale(source, w, h), format, type);
+  // The images are held as doubles; running out of memory for them is GLU's error.
+  try {
+    const Image source = read_image(store, width, height, format, type, data);
+    return specify_levels(dims, target, internal_format, scale(source, w, h), format, type);
+  } catch (const std::bad_alloc&) {
+    return GLU_OUT_OF_MEMORY;
+  }
 }
 
 }  // namespace
@@ -224,8 +235,12 @@ GLint gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GLenum typeIn, cons
   int unpack[6], pack[6];
   pixel_store(false, unpack);
   pixel_store(true, pack);
-  write_image(pack, scale(read_image(unpack, wIn, hIn, format, typeIn, dataIn), wOut, hOut), format, typeOut,
-              dataOut);
+  try {
+    write_image(pack, scale(read_image(unpack, wIn, hIn, format, typeIn, dataIn), wOut, hOut), format, typeOut,
+                dataOut);
+  } catch (const std::bad_alloc&) {
+    return GLU_OUT_OF_MEMORY;
+  }
   return 0;
 }
 

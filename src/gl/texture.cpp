@@ -230,6 +230,8 @@ float read_component(const unsigned char* p, GLenum type, bool swap) {
 
 // The one target glTexImage{1,2}D and the other commands of `dims` dimensions accept.
 GLenum target_of(int dims) { return dims == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D; }
+// The proxy target glTexImage{1,2}D also accepts.
+GLenum proxy_target_of(int dims) { return dims == 1 ? GL_PROXY_TEXTURE_1D : GL_PROXY_TEXTURE_2D; }
 
 // Validation shared by glTexImage1D/2D, glCopyTexImage1D/2D and their replay from a
 // display list: the error the call raises, or GL_NO_ERROR. 1D calls pass height 1.
@@ -316,6 +318,27 @@ std::vector<Vec4> unpack(const Context& c, GLsizei width, GLsizei height, GLenum
     }
   }
   return out;
+}
+
+// GL 1.1 section 3.8.1: a proxy target's glTexImage checks the request as for the
+// texture target and records only the sizes and format, or 0 for all of them when the
+// image would not fit (larger than GL_MAX_TEXTURE_SIZE or the texel limit), which is
+// not an error.
+void proxy_tex_image(Context& c, int dims, GLint level, GLint internal_format, GLsizei width, GLsizei height,
+                     GLint border, GLenum format, GLenum type) {
+  const bool fits = width <= kMaxTextureSize && height <= kMaxTextureSize &&
+                    std::size_t(std::max(width, 0)) * std::size_t(std::max(height, 0)) <= kMaxTextureTexels;
+  if (GLenum e = check_tex_image(dims, target_of(dims), level, internal_format, fits ? width : 1,
+                                 fits ? height : 1, border, format, type))
+    return c.set_error(e);
+  TextureLevelState& l = c.proxy_levels[dims - 1][static_cast<std::size_t>(level)];
+  l = TextureLevelState{};
+  l.internal_format = 0;
+  if (!fits) return;
+  l.image.width = width;
+  l.image.height = height;
+  l.internal_format = internal_format;
+  base_format_of(internal_format, l.base);
 }
 
 // Whether the rectangle of a glTexSubImage or glCopyTexSubImage lies within the level.
@@ -472,6 +495,8 @@ void bind_texture(Context& c, GLenum target, GLuint name) {
 
 void tex_image(Context& c, int dims, GLenum target, GLint level, GLint internal_format, GLsizei width,
                GLsizei height, GLint border, GLenum format, GLenum type, const Vec4* rgba) {
+  if (target == proxy_target_of(dims)) return proxy_tex_image(c, dims, level, internal_format, width, height,
+                                                                border, format, type);
   if (GLenum e = check_tex_image(dims, target, level, internal_format, width, height, border, format, type))
     return c.set_error(e);
   TextureBaseFormat base;
@@ -642,8 +667,9 @@ bool tex_parameter_values(Context& c, GLenum target, GLenum pname, float* out, i
 }
 
 bool tex_level_parameter_value(Context& c, GLenum target, GLint level, GLenum pname, GLint& out) {
+  const bool proxy = target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D;
   const TextureObject* object = c.texture_object(target);
-  if (!object) {
+  if (!object && !proxy) {
     c.set_error(GL_INVALID_ENUM);
     return false;
   }
@@ -652,7 +678,8 @@ bool tex_level_parameter_value(Context& c, GLenum target, GLint level, GLenum pn
     return false;
   }
   std::lock_guard<std::mutex> lock(c.list_store->mutex);
-  const TextureLevelState& l = object->levels[static_cast<std::size_t>(level)];
+  const TextureLevelState& l = proxy ? c.proxy_levels[target == GL_PROXY_TEXTURE_1D ? 0 : 1][std::size_t(level)]
+                                     : object->levels[static_cast<std::size_t>(level)];
   switch (pname) {
     case GL_TEXTURE_WIDTH:
       out = l.image.width;
@@ -766,7 +793,8 @@ void tex_image_call(Context& c, int dims, GLenum target, GLint level, GLint inte
   if (pixels && width > 0 && height > 0 &&
       check_tex_image(dims, target, level, internalformat, width, height, border, format, type) == GL_NO_ERROR)
     rgba = std::make_shared<const std::vector<Vec4>>(unpack(c, width, height, format, type, pixels));
-  if (c.recording()) {
+  // A proxy request executes at once, even while a list is compiled (GL 1.1 section 5.4).
+  if (c.recording() && target != proxy_target_of(dims)) {
     const std::uint32_t image = record_image(c, rgba);
     record(c, dims == 1 ? Op::kTexImage1D : Op::kTexImage2D,
            {W(target), W(static_cast<std::uint32_t>(level)), W(static_cast<std::uint32_t>(internalformat)),

@@ -230,7 +230,10 @@ TEST_F(Texture1dFixture, ErrorsChangeNothing) {
   };
   const Case cases[] = {
       {"glTexImage1D target 2D", [&] { glTexImage1D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, px); }, GL_INVALID_ENUM},
-      {"glTexImage1D proxy", [&] { glTexImage1D(GL_PROXY_TEXTURE_1D, 0, GL_RGBA, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, px); }, GL_INVALID_ENUM},
+      {"glTexImage1D proxy 2D", [&] { glTexImage1D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, px); }, GL_INVALID_ENUM},
+      {"glTexImage1D proxy width 3", [&] { glTexImage1D(GL_PROXY_TEXTURE_1D, 0, GL_RGBA, 3, 0, GL_RGBA, GL_UNSIGNED_BYTE, px); }, GL_INVALID_VALUE},
+      {"glGetTexParameteriv proxy", [] { GLint v; glGetTexParameteriv(GL_PROXY_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, &v); }, GL_INVALID_ENUM},
+      {"glCopyTexImage1D proxy", [] { glCopyTexImage1D(GL_PROXY_TEXTURE_1D, 0, GL_RGBA, 0, 0, 4, 0); }, GL_INVALID_ENUM},
       {"glTexImage1D format", [&] { glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 2, 0, GL_INTENSITY, GL_UNSIGNED_BYTE, px); }, GL_INVALID_ENUM},
       {"glTexImage1D type", [&] { glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 2, 0, GL_RGBA, GL_BITMAP, px); }, GL_INVALID_ENUM},
       {"glTexImage1D level -1", [&] { glTexImage1D(GL_TEXTURE_1D, -1, GL_RGBA, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, px); }, GL_INVALID_VALUE},
@@ -276,6 +279,39 @@ TEST_F(Texture1dFixture, ErrorsChangeNothing) {
   glEnable(GL_TEXTURE_1D);
   window_quad(0, 1);
   expect_columns({kRed, kGreen, kBlue, kWhite}, "after the errors");
+}
+
+// GL 1.1 section 3.8.1: a proxy request records only sizes and format, leaves the
+// textures alone, sets all to 0 for an image too large (with no error), and is executed
+// at once while a list is compiled.
+TEST_F(Texture1dFixture, ProxyTextures) {
+  const GLuint name = row_texture();
+  EXPECT_EQ(level_param(GL_PROXY_TEXTURE_1D, 0, GL_TEXTURE_WIDTH), 0);
+  glTexImage1D(GL_PROXY_TEXTURE_1D, 2, GL_RGB8, 64, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(level_param(GL_PROXY_TEXTURE_1D, 2, GL_TEXTURE_WIDTH), 64);
+  EXPECT_EQ(level_param(GL_PROXY_TEXTURE_1D, 2, GL_TEXTURE_HEIGHT), 1);
+  EXPECT_EQ(level_param(GL_PROXY_TEXTURE_1D, 2, GL_TEXTURE_INTERNAL_FORMAT), GL_RGB8);
+  glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 8192, 8192, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(glGetError(), GL_NO_ERROR);
+  EXPECT_EQ(level_param(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 0);  // 2^26 texels: too many
+  EXPECT_EQ(level_param(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT), 0);
+  glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 16384, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(glGetError(), GL_NO_ERROR);
+  EXPECT_EQ(level_param(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 0);  // past GL_MAX_TEXTURE_SIZE
+  glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 4096, 4096, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(level_param(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 4096);
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 32, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glEndList();
+  EXPECT_EQ(level_param(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 32);
+  EXPECT_EQ(level_param(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT), 16);
+  // The real textures are untouched.
+  EXPECT_EQ(get_int(GL_TEXTURE_BINDING_1D), static_cast<GLint>(name));
+  EXPECT_EQ(level_param(GL_TEXTURE_1D, 0, GL_TEXTURE_WIDTH), 4);
+  EXPECT_EQ(level_param(GL_TEXTURE_1D, 2, GL_TEXTURE_WIDTH), 0);
+  EXPECT_EQ(level_param(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 0);
+  EXPECT_EQ(glGetError(), GL_NO_ERROR);
 }
 
 // ---- glCopyTexImage / glCopyTexSubImage

@@ -263,7 +263,7 @@ TEST_F(TextureFixture, ErrorsChangeNothing) {
   };
   const Case cases[] = {
       {"glTexImage2D target 1D", [&] { glTexImage2D(GL_TEXTURE_1D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, px); }, GL_INVALID_ENUM},
-      {"glTexImage2D proxy", [&] { glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, px); }, GL_INVALID_ENUM},
+      {"glTexImage2D proxy format", [&] { glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_INTENSITY, GL_UNSIGNED_BYTE, px); }, GL_INVALID_ENUM},
       {"glTexImage2D format", [&] { glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_INTENSITY, GL_UNSIGNED_BYTE, px); }, GL_INVALID_ENUM},
       {"glTexImage2D format depth", [&] { glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_DEPTH_COMPONENT, GL_FLOAT, px); }, GL_INVALID_ENUM},
       {"glTexImage2D type", [&] { glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_BITMAP, px); }, GL_INVALID_ENUM},
