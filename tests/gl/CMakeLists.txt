@@ -5,11 +5,13 @@ softlight_test(gl_test gl
   attrib_test.cpp
   c_usage.c
   conformance_test.cpp
+  glu_test.cpp
   lists_test.cpp
   osmesa_test.cpp
   polygon_offset_test.cpp
   render_test.cpp
   retained_lists_test.cpp
+  texture_1d_copy_test.cpp
   texture_test.cpp
   vertex_specification_test.cpp)
 target_link_libraries(gl_test PRIVATE softlight::gl)

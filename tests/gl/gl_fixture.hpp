@@ -47,8 +47,8 @@ struct GlContext {
   }
 };
 
-// One integer or float state value (the first of a query's values); -999 when the
-// query wrote nothing.
+// Single-value queries (the first of a query's values); -999 where the call wrote
+// nothing.
 inline GLint get_int(GLenum pname) {
   GLint v = -999;
   glGetIntegerv(pname, &v);
@@ -57,6 +57,16 @@ inline GLint get_int(GLenum pname) {
 inline float get_float(GLenum pname) {
   GLfloat v = -999;
   glGetFloatv(pname, &v);
+  return v;
+}
+inline GLint tex_parameter_of(GLenum target, GLenum pname) {
+  GLint v = -999;
+  glGetTexParameteriv(target, pname, &v);
+  return v;
+}
+inline GLint tex_level_parameter_of(GLenum target, GLint level, GLenum pname) {
+  GLint v = -999;
+  glGetTexLevelParameteriv(target, level, pname, &v);
   return v;
 }
 
