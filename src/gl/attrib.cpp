@@ -138,34 +138,41 @@ void save_viewport(Restores& out, const Context& c) {
 // object still exists under its name (else the default texture), as after
 // glDeleteTextures; its parameters go back through glTexParameter's own path, which
 // tells contexts sharing the object that it changed.
-void save_texture(Restores& out, const Context& c) {
-  keep(out, c, &Context::texture_1d);
-  keep(out, c, &Context::texture_2d);
-  keep(out, c, &Context::tex_env_mode);
-  keep(out, c, &Context::tex_env_color);
-  std::shared_ptr<TextureObject> bound = c.bound_texture;
-  const TextureObject& t = bound ? *bound : c.default_texture;
+// One target's binding and the bound object's parameters.
+void save_texture_binding(Restores& out, const Context& c, GLenum target) {
+  const bool one_d = target == GL_TEXTURE_1D;
+  std::shared_ptr<TextureObject> bound = one_d ? c.bound_texture_1d : c.bound_texture;
+  const TextureObject& t = bound ? *bound : (one_d ? c.default_texture_1d : c.default_texture);
   const float min_filter = static_cast<float>(t.min_filter), mag_filter = static_cast<float>(t.mag_filter);
   const float wrap_s = static_cast<float>(t.wrap_s), wrap_t = static_cast<float>(t.wrap_t);
   const Vec4 border = t.border_color;
   const float priority = t.priority;
-  out.push_back([bound, min_filter, mag_filter, wrap_s, wrap_t, border, priority](Context& to) {
+  out.push_back([target, bound, min_filter, mag_filter, wrap_s, wrap_t, border, priority](Context& to) {
     bool alive = false;
     if (bound) {
       std::lock_guard<std::mutex> lock(to.list_store->mutex);
       auto it = to.list_store->textures.objects.find(bound->name);
       alive = it != to.list_store->textures.objects.end() && it->second == bound;
     }
-    bind_texture(to, GL_TEXTURE_2D, alive ? bound->name : 0);
+    bind_texture(to, target, alive ? bound->name : 0);
     if (bound && !alive) return;
     const float border_v[4] = {border.x, border.y, border.z, border.w};
-    tex_parameter(to, GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &min_filter, false);
-    tex_parameter(to, GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, &mag_filter, false);
-    tex_parameter(to, GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, &wrap_s, false);
-    tex_parameter(to, GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, &wrap_t, false);
-    tex_parameter(to, GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border_v, true);
-    tex_parameter(to, GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, &priority, false);
+    tex_parameter(to, target, GL_TEXTURE_MIN_FILTER, &min_filter, false);
+    tex_parameter(to, target, GL_TEXTURE_MAG_FILTER, &mag_filter, false);
+    tex_parameter(to, target, GL_TEXTURE_WRAP_S, &wrap_s, false);
+    tex_parameter(to, target, GL_TEXTURE_WRAP_T, &wrap_t, false);
+    tex_parameter(to, target, GL_TEXTURE_BORDER_COLOR, border_v, true);
+    tex_parameter(to, target, GL_TEXTURE_PRIORITY, &priority, false);
   });
+}
+
+void save_texture(Restores& out, const Context& c) {
+  keep(out, c, &Context::texture_1d);
+  keep(out, c, &Context::texture_2d);
+  keep(out, c, &Context::tex_env_mode);
+  keep(out, c, &Context::tex_env_color);
+  save_texture_binding(out, c, GL_TEXTURE_1D);
+  save_texture_binding(out, c, GL_TEXTURE_2D);
 }
 
 void save_scissor(Restores& out, const Context& c) {

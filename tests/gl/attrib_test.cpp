@@ -435,6 +435,27 @@ Values array_values() {
   return s;
 }
 
+// The texture group holds both targets (GL 1.1 table 6.15): the 1D enable, binding
+// and the bound 1D object's parameters come back as the 2D ones do.
+TEST(GlAttribStack, TextureGroupRestoresTheOneDimensionalTarget) {
+  GlContext g;
+  GLuint names[2];
+  glGenTextures(2, names);
+  glBindTexture(GL_TEXTURE_1D, names[0]);
+  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glEnable(GL_TEXTURE_1D);
+  glPushAttrib(GL_TEXTURE_BIT);
+  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glBindTexture(GL_TEXTURE_1D, names[1]);
+  glDisable(GL_TEXTURE_1D);
+  glPopAttrib();
+  EXPECT_EQ(glGetError(), GL_NO_ERROR);
+  EXPECT_EQ(glIsEnabled(GL_TEXTURE_1D), GL_TRUE);
+  EXPECT_EQ(get_int(GL_TEXTURE_BINDING_1D), static_cast<GLint>(names[0]));
+  EXPECT_EQ(tex_parameter_of(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER), GL_NEAREST);
+  glDeleteTextures(2, names);
+}
+
 TEST(GlClientAttribStack, PixelStoreAndVertexArraysAreRestored) {
   GlContext gl;
   static const float data[64] = {};

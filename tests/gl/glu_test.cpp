@@ -69,7 +69,6 @@ struct GluFixture : ::testing::Test {
     glGetDoublev(GL_PROJECTION_MATRIX, m.data());
     return m;
   }
-  static GLint get_int(GLenum pname) { return get_int(pname); }
   static GLint level_param(GLenum target, GLint level, GLenum pname) {
     return tex_level_parameter_of(target, level, pname);
   }

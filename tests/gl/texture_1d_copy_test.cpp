@@ -16,7 +16,6 @@ const Rgba kRed{255, 0, 0, 255}, kGreen{0, 255, 0, 255}, kBlue{0, 0, 255, 255}, 
 // Four texels: red, green, blue, white.
 const GLubyte kRow[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
 
-GLint get_int(GLenum pname) { return get_int(pname); }
 GLint level_param(GLenum target, GLint level, GLenum pname) { return tex_level_parameter_of(target, level, pname); }
 GLint tex_param(GLenum target, GLenum pname) { return tex_parameter_of(target, pname); }
 
