@@ -263,26 +263,42 @@ void attach_shadows(Frame& frame, const Scene& scene, const std::vector<Light>& 
 // Pipelines (with their worker threads and per-frame memory) and every buffer a render
 // needs, kept between renders.
 struct Renderer::Engine {
-  std::unique_ptr<Pipeline> pipeline;
-  int threads = -1;
+  // Worker threads with their per-frame memory, per thread count in use, the most
+  // recent first. A few are kept, so a caller alternating thread counts neither
+  // restarts threads nor faults in fresh frame memory each time. The pool serves the
+  // per-row loops of SSAO and supersampling.
+  struct Workers {
+    int threads = 0;
+    std::unique_ptr<Pipeline> pipeline;
+    std::unique_ptr<ThreadPool> pool;
+  };
+  static constexpr std::size_t kKeptWorkers = 4;
+  std::vector<Workers> workers;
   std::vector<float> depth;
-  // For SSAO and supersampling: a pool for their per-row loops, a float RGBA image for
-  // the normal pass and the sample passes, and the SSAO inputs and factors.
-  std::unique_ptr<ThreadPool> pool;
+  // A float RGBA image for the normal pass and the sample passes, and the SSAO inputs
+  // and factors.
   std::vector<float> rgba;
   SsaoBuffers ssao;
   std::vector<float> ao, ao_scratch;
   std::vector<double> resolve_sums;
 
   void use_threads(int n) {
-    if (pipeline && threads == n) return;
-    pool.reset();
-    pipeline = std::make_unique<Pipeline>(n);
-    threads = n;
+    auto it = std::find_if(workers.begin(), workers.end(), [n](const Workers& w) { return w.threads == n; });
+    if (it != workers.end()) {
+      std::rotate(workers.begin(), it, it + 1);
+      return;
+    }
+    if (workers.size() == kKeptWorkers) workers.pop_back();
+    Workers w;
+    w.threads = n;
+    w.pipeline = std::make_unique<Pipeline>(n);
+    workers.insert(workers.begin(), std::move(w));
   }
+  Pipeline& pipeline() { return *workers.front().pipeline; }
   ThreadPool* row_pool() {
-    if (!pool) pool = std::make_unique<ThreadPool>(threads);
-    return pool.get();
+    Workers& w = workers.front();
+    if (!w.pool) w.pool = std::make_unique<ThreadPool>(w.threads);
+    return w.pool.get();
   }
   Image run_passes(Frame& frame, const Passes& passes, const RenderOptions& options);
 };
@@ -317,7 +333,7 @@ Image Renderer::Engine::run_passes(Frame& frame, const Passes& passes, const Ren
     // Normals and depth first; alpha 0 marks the background.
     frame.output = RenderOutput::kNormal;
     frame.clear_color_value = {0, 0, 0, 0};
-    pipeline->render(frame, float_target(), depth.data());
+    pipeline().render(frame, float_target(), depth.data());
     ++pass;
     ssao_buffers_from_normal_pass(depth.data(), rgba.data(), options.width, options.height, frame.clip_from_eye,
                                   ssao);
@@ -341,7 +357,7 @@ Image Renderer::Engine::run_passes(Frame& frame, const Passes& passes, const Ren
     target.row_stride = static_cast<std::ptrdiff_t>(image.row_bytes());
     target.format = options.format == PixelFormat::kRgba8 ? TargetFormat::kRgba8 : TargetFormat::kRgba32f;
     target.gamma = options.gamma;
-    pipeline->render(frame, target, depth.data());
+    pipeline().render(frame, target, depth.data());
     if (out == RenderOutput::kDepth) depth_to_grey(depth, frame.clip_from_eye, image);
     return image;
   }
@@ -354,7 +370,7 @@ Image Renderer::Engine::run_passes(Frame& frame, const Passes& passes, const Ren
   const ColorTarget pass_target = float_target();
   for (int i = 0; i < options.samples; ++i, ++pass) {
     frame.clip_from_eye = jitter_projection(centre, offsets[static_cast<std::size_t>(i)], options.width, options.height);
-    pipeline->render(frame, pass_target, depth.data());
+    pipeline().render(frame, pass_target, depth.data());
     resolver.add(i, rgba.data(), row_pool());
   }
   resolver.finish(image, options.gamma, row_pool());
@@ -372,7 +388,7 @@ Image Renderer::render(const Scene& scene, const RenderOptions& options) {
   std::vector<Light> lights;
   Frame frame = build_frame(scene, options, eye_from_world, lights);
   engine_->use_threads(options.threads);
-  attach_shadows(frame, scene, lights, eye_from_world, *engine_->pipeline);
+  attach_shadows(frame, scene, lights, eye_from_world, engine_->pipeline());
   return engine_->run_passes(frame, passes, options);
 }
 
