@@ -40,9 +40,11 @@ function(architecture_case kind entry)
   # Builds in the one build tree take turns.
   set_tests_properties(${test_name} PROPERTIES LABELS unit RESOURCE_LOCK build_tree TIMEOUT 120)
   if(kind STREQUAL "refused")
+    # The compiler's words for a header it cannot find: GCC's, then clang's (the
+    # sanitizer builds use clang).
     string(REPLACE "." "\\." pattern "${header}")
-    set_tests_properties(${test_name} PROPERTIES WILL_FAIL FALSE
-      PASS_REGULAR_EXPRESSION "${pattern}: No such file or directory")
+    set_tests_properties(${test_name} PROPERTIES
+      PASS_REGULAR_EXPRESSION "${pattern}: No such file or directory;'${pattern}' file not found")
   endif()
 endfunction()
 
