@@ -280,6 +280,34 @@ typedef double GLclampd;
 #define GL_RGB                                   0x1907
 #define GL_RGBA                                  0x1908
 
+/* Evaluators */
+#define GL_AUTO_NORMAL                           0x0D80
+#define GL_MAP1_COLOR_4                          0x0D90
+#define GL_MAP1_INDEX                            0x0D91
+#define GL_MAP1_NORMAL                           0x0D92
+#define GL_MAP1_TEXTURE_COORD_1                  0x0D93
+#define GL_MAP1_TEXTURE_COORD_2                  0x0D94
+#define GL_MAP1_TEXTURE_COORD_3                  0x0D95
+#define GL_MAP1_TEXTURE_COORD_4                  0x0D96
+#define GL_MAP1_VERTEX_3                         0x0D97
+#define GL_MAP1_VERTEX_4                         0x0D98
+#define GL_MAP2_COLOR_4                          0x0DB0
+#define GL_MAP2_INDEX                            0x0DB1
+#define GL_MAP2_NORMAL                           0x0DB2
+#define GL_MAP2_TEXTURE_COORD_1                  0x0DB3
+#define GL_MAP2_TEXTURE_COORD_2                  0x0DB4
+#define GL_MAP2_TEXTURE_COORD_3                  0x0DB5
+#define GL_MAP2_TEXTURE_COORD_4                  0x0DB6
+#define GL_MAP2_VERTEX_3                         0x0DB7
+#define GL_MAP2_VERTEX_4                         0x0DB8
+#define GL_MAP1_GRID_DOMAIN                      0x0DD0
+#define GL_MAP1_GRID_SEGMENTS                    0x0DD1
+#define GL_MAP2_GRID_DOMAIN                      0x0DD2
+#define GL_MAP2_GRID_SEGMENTS                    0x0DD3
+#define GL_COEFF                                 0x0A00
+#define GL_ORDER                                 0x0A01
+#define GL_DOMAIN                                0x0A02
+
 /* Implementation limits */
 #define GL_MAX_LIST_NESTING                      0x0B31
 #define GL_MAX_EVAL_ORDER                        0x0D30
@@ -758,6 +786,29 @@ GLAPI void GLAPIENTRY glPushAttrib(GLbitfield mask);
 GLAPI void GLAPIENTRY glPopAttrib(void);
 GLAPI void GLAPIENTRY glPushClientAttrib(GLbitfield mask);
 GLAPI void GLAPIENTRY glPopClientAttrib(void);
+GLAPI void GLAPIENTRY glMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat *points);
+GLAPI void GLAPIENTRY glMap1d(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order, const GLdouble *points);
+GLAPI void GLAPIENTRY glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride, GLint vorder, const GLfloat *points);
+GLAPI void GLAPIENTRY glMap2d(GLenum target, GLdouble u1, GLdouble u2, GLint ustride, GLint uorder, GLdouble v1, GLdouble v2, GLint vstride, GLint vorder, const GLdouble *points);
+GLAPI void GLAPIENTRY glGetMapfv(GLenum target, GLenum query, GLfloat *v);
+GLAPI void GLAPIENTRY glGetMapdv(GLenum target, GLenum query, GLdouble *v);
+GLAPI void GLAPIENTRY glGetMapiv(GLenum target, GLenum query, GLint *v);
+GLAPI void GLAPIENTRY glEvalCoord1f(GLfloat u);
+GLAPI void GLAPIENTRY glEvalCoord1d(GLdouble u);
+GLAPI void GLAPIENTRY glEvalCoord1fv(const GLfloat *u);
+GLAPI void GLAPIENTRY glEvalCoord1dv(const GLdouble *u);
+GLAPI void GLAPIENTRY glEvalCoord2f(GLfloat u, GLfloat v);
+GLAPI void GLAPIENTRY glEvalCoord2d(GLdouble u, GLdouble v);
+GLAPI void GLAPIENTRY glEvalCoord2fv(const GLfloat *u);
+GLAPI void GLAPIENTRY glEvalCoord2dv(const GLdouble *u);
+GLAPI void GLAPIENTRY glMapGrid1f(GLint un, GLfloat u1, GLfloat u2);
+GLAPI void GLAPIENTRY glMapGrid1d(GLint un, GLdouble u1, GLdouble u2);
+GLAPI void GLAPIENTRY glMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2);
+GLAPI void GLAPIENTRY glMapGrid2d(GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2);
+GLAPI void GLAPIENTRY glEvalPoint1(GLint i);
+GLAPI void GLAPIENTRY glEvalPoint2(GLint i, GLint j);
+GLAPI void GLAPIENTRY glEvalMesh1(GLenum mode, GLint i1, GLint i2);
+GLAPI void GLAPIENTRY glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
 GLAPI void GLAPIENTRY glFlush(void);
 GLAPI void GLAPIENTRY glFinish(void);
 

@@ -4,6 +4,7 @@
 softlight_layer(gl
   attrib.cpp
   dispatch.cpp
+  evaluators.cpp
   flush.cpp
   get.cpp
   glu.cpp

@@ -6,7 +6,7 @@
 // saved field is a closure holding its value that writes it back. State added to the
 // context later joins a group with one more `keep` line in that group's function.
 // Groups whose state softlight does not have yet (fog, stencil, accumulation,
-// evaluators, polygon stipple, pixel transfer) save nothing but are accepted.
+// polygon stipple, pixel transfer) save nothing but are accepted.
 #include <array>
 #include <cstring>
 #include <type_traits>
@@ -120,6 +120,14 @@ void save_enable(Restores& out, const Context& c) {
   keep(out, c, &Context::polygon_offset_fill);
   keep(out, c, &Context::polygon_offset_line);
   keep(out, c, &Context::polygon_offset_point);
+  keep(out, c, &Context::eval_enables);
+}
+
+// GL 1.1 table 6.23: the map enables, GL_AUTO_NORMAL and the grids; the maps' control
+// points, orders and domains belong to no group.
+void save_eval(Restores& out, const Context& c) {
+  keep(out, c, &Context::eval_enables);
+  keep(out, c, &Context::eval_grids);
 }
 
 void save_transform(Restores& out, const Context& c) {
@@ -220,6 +228,7 @@ constexpr Group kServerGroups[] = {
     {GL_VIEWPORT_BIT, save_viewport}, {GL_TEXTURE_BIT, save_texture},
     {GL_SCISSOR_BIT, save_scissor},   {GL_COLOR_BUFFER_BIT, save_color_buffer},
     {GL_HINT_BIT, save_hint},         {GL_LIST_BIT, save_list},
+    {GL_EVAL_BIT, save_eval},
 };
 constexpr Group kClientGroups[] = {
     {GL_CLIENT_PIXEL_STORE_BIT, save_pixel_store},

@@ -15,6 +15,7 @@ namespace softlight::gl {
 
 enum class Op : std::uint16_t {
   kBegin, kEnd, kVertex, kNormal, kColor, kTexCoord, kIndex, kEdgeFlag, kMaterial, kCallList, kCallLists,
+  kEvalCoord1, kEvalCoord2, kEvalPoint1, kEvalPoint2,
   // Everything from here on is an error between glBegin and glEnd (section 2.6.3),
   // replayed from a list or not. kRetained is a compiled glDrawArrays/glDrawElements.
   kRetained, kEnable, kDisable, kLight, kLightModel, kColorMaterial, kShadeModel, kHint,
@@ -25,6 +26,7 @@ enum class Op : std::uint16_t {
   kBindTexture, kTexImage2D, kTexSubImage2D, kTexParameter, kTexEnv,
   kClearIndex, kIndexMask, kPushAttrib, kPopAttrib,
   kTexImage1D, kTexSubImage1D, kCopyTexImage, kCopyTexSubImage,
+  kMap1, kMap2, kMapGrid1, kMapGrid2, kEvalMesh1, kEvalMesh2,
 };
 constexpr bool allowed_in_begin_end(Op op) { return op < Op::kRetained; }
 
@@ -136,6 +138,23 @@ std::vector<Vec4> read_framebuffer(Context& c, GLint x, GLint y, GLsizei width, 
 // `v` holds 4 values for GL_TEXTURE_BORDER_COLOR, else 1; `vector`: a v form.
 void tex_parameter(Context& c, GLenum target, GLenum pname, const float* v, bool vector);
 void tex_env(Context& c, GLenum target, GLenum pname, const float* v, bool vector);
+
+// Evaluators (evaluators.cpp). `points` holds the control points packed (k floats each,
+// 2D ones u-major), or is null when the list recording them ran out of memory.
+void map1(Context& c, GLenum target, float u1, float u2, GLint order, const float* points);
+void map2(Context& c, GLenum target, float u1, float u2, GLint uorder, float v1, float v2, GLint vorder,
+          const float* points);
+void map_grid1(Context& c, GLint un, float u1, float u2);
+void map_grid2(Context& c, GLint un, float u1, float u2, GLint vn, float v1, float v2);
+void eval_coord1(Context& c, float u);
+void eval_coord2(Context& c, float u, float v);
+void eval_point1(Context& c, GLint i);
+void eval_point2(Context& c, GLint i, GLint j);
+void eval_mesh1(Context& c, GLenum mode, GLint i1, GLint i2);
+void eval_mesh2(Context& c, GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
+// The enable flag of a map target (GL_MAP1_*, GL_MAP2_*) or GL_AUTO_NORMAL; null for
+// any other cap.
+bool* eval_enable_flag(Context& c, GLenum cap);
 
 // Shared helpers.
 GLenum hint_value(const Context& c, GLenum target);  // 0 for an unknown target

@@ -243,6 +243,39 @@ struct PendingDraw {
   std::span<const std::uint32_t> retained_indices;
 };
 
+// Evaluators (GL 1.1 section 5.1, table 6.23). Maps are indexed by their target's
+// offset from GL_MAP1_COLOR_4 (1D) or GL_MAP2_COLOR_4 (2D): colour, index, normal,
+// texture coordinates 1 to 4, vertex 3, vertex 4.
+constexpr int kMaxEvalOrder = 30;  // GL_MAX_EVAL_ORDER, as Mesa
+constexpr int kEvalMapCount = 9;
+// Values per control point of each map index.
+constexpr int kEvalMapComponents[kEvalMapCount] = {4, 1, 3, 1, 2, 3, 4, 3, 4};
+
+// One map's control points, packed: k floats per point, for a 2D map point (i, j) (i
+// along u) at (i * vorder + j) * k. A 1D map has vorder 1 and the domain [v1, v2]
+// unused.
+struct EvalMap {
+  int uorder = 1, vorder = 1;
+  float u1 = 0, u2 = 1, v1 = 0, v2 = 1;
+  std::vector<float> points;
+};
+// The enables of the maps and GL_AUTO_NORMAL, which the eval and enable attribute
+// groups save.
+struct EvalEnables {
+  std::array<bool, kEvalMapCount> map1{}, map2{};
+  bool auto_normal = false;
+};
+// glMapGrid1 and glMapGrid2 (the eval group).
+struct EvalGrids {
+  int un1 = 1;
+  float u1_1 = 0, u2_1 = 1;
+  int un2 = 1, vn2 = 1;
+  float u1_2 = 0, u2_2 = 1, v1_2 = 0, v2_2 = 1;
+};
+// The initial maps: order 1 with the control point of table 6.23 ((1, 1, 1, 1) colour,
+// index 1, normal (0, 0, 1), texture coordinates and vertices (0, 0, 0, 1) cut to k).
+std::array<EvalMap, kEvalMapCount> initial_eval_maps();
+
 enum class ColorFormat { kRgba, kBgra, kArgb, kRgb, kBgr };
 
 struct Context;
@@ -371,6 +404,11 @@ struct Context {
   bool texturing();
   // Fills s.textures from the texturing state (state.cpp); locks the texture store.
   void attach_textures(DrawState& s);
+
+  // ---- evaluators (table 6.23)
+  std::array<EvalMap, kEvalMapCount> eval_map1 = initial_eval_maps(), eval_map2 = initial_eval_maps();
+  EvalEnables eval_enables;
+  EvalGrids eval_grids;
 
   // ---- vertex arrays (table 6.6)
   ArrayState vertex_array, normal_array, color_array, texcoord_array;

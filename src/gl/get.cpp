@@ -54,6 +54,7 @@ bool enabled(const Context& c, GLenum cap, bool* known) {
   *known = true;
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return c.lights[cap - GL_LIGHT0].enabled;
   if (const ArrayState* a = c.client_array(cap)) return a->enabled;
+  if (const bool* flag = eval_enable_flag(const_cast<Context&>(c), cap)) return *flag;
   switch (cap) {
     case GL_LIGHTING: return c.lighting;
     case GL_NORMALIZE: return c.normalize;
@@ -198,6 +199,14 @@ bool query(Context& c, GLenum pname, Values& out) {
     // Implementation limits
     case GL_MAX_LIGHTS: out.set(Kind::kInt, {kMaxLights}); break;
     case GL_MAX_LIST_NESTING: out.set(Kind::kInt, {kMaxListNesting}); break;
+    case GL_MAX_EVAL_ORDER: out.set(Kind::kInt, {kMaxEvalOrder}); break;
+    // Evaluators
+    case GL_MAP1_GRID_DOMAIN: out.set(Kind::kFloat, {c.eval_grids.u1_1, c.eval_grids.u2_1}); break;
+    case GL_MAP1_GRID_SEGMENTS: out.set(Kind::kInt, {double(c.eval_grids.un1)}); break;
+    case GL_MAP2_GRID_DOMAIN:
+      out.set(Kind::kFloat, {c.eval_grids.u1_2, c.eval_grids.u2_2, c.eval_grids.v1_2, c.eval_grids.v2_2});
+      break;
+    case GL_MAP2_GRID_SEGMENTS: out.set(Kind::kInt, {double(c.eval_grids.un2), double(c.eval_grids.vn2)}); break;
     case GL_MAX_MODELVIEW_STACK_DEPTH: out.set(Kind::kInt, {kModelviewStackDepth}); break;
     case GL_MAX_PROJECTION_STACK_DEPTH: out.set(Kind::kInt, {kProjectionStackDepth}); break;
     case GL_MAX_TEXTURE_STACK_DEPTH: out.set(Kind::kInt, {kTextureStackDepth}); break;

@@ -210,6 +210,24 @@ void execute(Context& c, const DisplayList& list) {
       case Op::kTexCoord: set_texcoord(c, {f(0), f(1), f(2), f(3)}); break;
       case Op::kIndex: set_index(c, f(0)); break;
       case Op::kEdgeFlag: set_edge_flag(c, a[0] != 0); break;
+      case Op::kEvalCoord1: eval_coord1(c, f(0)); break;
+      case Op::kEvalCoord2: eval_coord2(c, f(0), f(1)); break;
+      case Op::kEvalPoint1: eval_point1(c, i32(0)); break;
+      case Op::kEvalPoint2: eval_point2(c, i32(0), i32(1)); break;
+      case Op::kMap1:
+      case Op::kMap2: {
+        const std::uint32_t data = a[op == Op::kMap1 ? 4 : 7];
+        const float* points = data < list.images.size() ? &list.images[data]->front().x : nullptr;
+        if (op == Op::kMap1)
+          map1(c, a[0], f(1), f(2), i32(3), points);
+        else
+          map2(c, a[0], f(1), f(2), i32(3), f(4), f(5), i32(6), points);
+        break;
+      }
+      case Op::kMapGrid1: map_grid1(c, i32(0), f(1), f(2)); break;
+      case Op::kMapGrid2: map_grid2(c, i32(0), f(1), f(2), i32(3), f(4), f(5)); break;
+      case Op::kEvalMesh1: eval_mesh1(c, a[0], i32(1), i32(2)); break;
+      case Op::kEvalMesh2: eval_mesh2(c, a[0], i32(1), i32(2), i32(3), i32(4)); break;
       case Op::kClearIndex: clear_index(c, f(0)); break;
       case Op::kIndexMask: index_mask(c, a[0]); break;
       case Op::kPushAttrib: push_attrib(c, a[0]); break;

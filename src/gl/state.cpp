@@ -194,6 +194,11 @@ void enable(Context& c, GLenum cap, bool on) {
     c.state_changed();
     return;
   }
+  // The evaluator enables change what glEvalCoord issues, not the draw state.
+  if (bool* flag = eval_enable_flag(c, cap)) {
+    *flag = on;
+    return;
+  }
   switch (cap) {
     case GL_LIGHTING: c.lighting = on; break;
     case GL_NORMALIZE: c.normalize = on; break;

@@ -43,6 +43,7 @@ set(SOFTLIGHT_MESA_ENV LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe
 
 set(mesa_programs
   sphere_lit
+  evaluators
   light_directional
   light_point
   light_spot
