@@ -3,6 +3,7 @@
 # compiled as C to prove the headers work from C.
 softlight_test(gl_test gl
   attrib_test.cpp
+  evaluators_test.cpp
   c_usage.c
   conformance_test.cpp
   glu_test.cpp
