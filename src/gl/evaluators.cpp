@@ -15,8 +15,9 @@ namespace softlight::gl {
 
 std::array<EvalMap, kEvalMapCount> initial_eval_maps() {
   // Per map index: colour, index, normal, texture coordinates 1 to 4, vertex 3, vertex 4.
-  constexpr float kInitial[kEvalMapCount][4] = {{1, 1, 1, 1}, {1, 0, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 0}, {0, 0, 0, 0},
-                                                {0, 0, 0, 0}, {0, 0, 0, 1}, {0, 0, 0, 0}, {0, 0, 0, 1}};
+  constexpr float kInitial[kEvalMapCount][4] = {{1, 1, 1, 1}, {1, 0, 0, 0}, {0, 0, 1, 0},
+                                                {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0},
+                                                {0, 0, 0, 1}, {0, 0, 0, 0}, {0, 0, 0, 1}};
   std::array<EvalMap, kEvalMapCount> maps;
   for (int m = 0; m < kEvalMapCount; ++m)
     maps[std::size_t(m)].points.assign(kInitial[m], kInitial[m] + kEvalMapComponents[m]);
@@ -26,7 +27,8 @@ std::array<EvalMap, kEvalMapCount> initial_eval_maps() {
 namespace {
 
 // Map indices (offsets from GL_MAP1_COLOR_4 and GL_MAP2_COLOR_4).
-constexpr int kColorMap = 0, kIndexMap = 1, kNormalMap = 2, kTexCoord1Map = 3, kVertex3Map = 7, kVertex4Map = 8;
+constexpr int kColorMap = 0, kIndexMap = 1, kNormalMap = 2, kTexCoord1Map = 3, kVertex3Map = 7,
+              kVertex4Map = 8;
 
 // The index of a map target of dimension `dims`, or -1.
 int map_index(GLenum target, int dims) {
@@ -57,7 +59,8 @@ Basis basis(int order, double t) {
   std::array<double, kMaxEvalOrder> lower{};  // degree n - 1
   lower[0] = 1;
   for (int degree = 1; degree < n; ++degree)
-    for (int i = degree; i >= 0; --i) lower[std::size_t(i)] = (1 - t) * lower[std::size_t(i)] + (i > 0 ? t * lower[std::size_t(i - 1)] : 0);
+    for (int i = degree; i >= 0; --i)
+      lower[std::size_t(i)] = (1 - t) * lower[std::size_t(i)] + (i > 0 ? t * lower[std::size_t(i - 1)] : 0);
   if (n == 0) {
     r.b[0] = 1;
     return r;
@@ -154,8 +157,8 @@ void eval_coord(Context& c, int dims, float u, float v) {
 // Checks a map's target, domains and orders (the glMap1/glMap2 reference pages; a 1D
 // map passes v1 = 0, v2 = 1, vorder = 1): the GL error, or GL_NO_ERROR. `k` receives
 // the values per point.
-GLenum check_map(GLenum target, int dims, double u1, double u2, GLint uorder, double v1, double v2, GLint vorder,
-                 int* k) {
+GLenum check_map(GLenum target, int dims, double u1, double u2, GLint uorder, double v1, double v2,
+                 GLint vorder, int* k) {
   const int m = map_index(target, dims);
   if (m < 0) return GL_INVALID_ENUM;
   *k = kEvalMapComponents[m];
@@ -166,14 +169,15 @@ GLenum check_map(GLenum target, int dims, double u1, double u2, GLint uorder, do
 
 // Copies the control points, spaced by the strides (in values), into a packed array.
 template <class T>
-std::shared_ptr<std::vector<float>> pack_points(const T* points, int k, GLint ustride, GLint uorder, GLint vstride,
-                                                GLint vorder) {
+std::shared_ptr<std::vector<float>> pack_points(const T* points, int k, GLint ustride, GLint uorder,
+                                                GLint vstride, GLint vorder) {
   auto packed = std::make_shared<std::vector<float>>();
   packed->reserve(std::size_t(uorder * vorder * k));
   for (GLint i = 0; i < uorder; ++i)
     for (GLint j = 0; j < vorder; ++j)
       for (int x = 0; x < k; ++x)
-        packed->push_back(static_cast<float>(points[std::size_t(i) * ustride + std::size_t(j) * vstride + x]));
+        packed->push_back(
+            static_cast<float>(points[std::size_t(i) * ustride + std::size_t(j) * vstride + x]));
   return packed;
 }
 
@@ -194,18 +198,20 @@ void map_call(Context& c, GLenum target, int dims, T u1, T u2, GLint ustride, GL
   GLenum error = check_map(target, dims, u1, u2, uorder, v1, v2, vorder, &k);
   if (error == GL_NO_ERROR && (ustride < k || (dims == 2 && vstride < k))) error = GL_INVALID_VALUE;
   std::shared_ptr<std::vector<float>> packed;
-  if (error == GL_NO_ERROR && points) packed = pack_points(points, k, ustride, uorder, dims == 2 ? vstride : 0, vorder);
+  if (error == GL_NO_ERROR && points)
+    packed = pack_points(points, k, ustride, uorder, dims == 2 ? vstride : 0, vorder);
   if (c.recording()) {
     // An invalid call is recorded without points and raises its error when executed;
     // a bad stride, which the list does not keep, as an order of 0 (the same error).
     if (error == GL_INVALID_VALUE) uorder = 0;
     const std::uint32_t data = packed ? record_image(c, as_list_data(*packed)) : kNoImage;
     if (dims == 1)
-      record(c, Op::kMap1, {W(target), W(float(u1)), W(float(u2)), W(static_cast<std::uint32_t>(uorder)), W(data)});
+      record(c, Op::kMap1,
+             {W(target), W(float(u1)), W(float(u2)), W(static_cast<std::uint32_t>(uorder)), W(data)});
     else
       record(c, Op::kMap2,
-             {W(target), W(float(u1)), W(float(u2)), W(static_cast<std::uint32_t>(uorder)), W(float(v1)), W(float(v2)),
-              W(static_cast<std::uint32_t>(vorder)), W(data)});
+             {W(target), W(float(u1)), W(float(u2)), W(static_cast<std::uint32_t>(uorder)), W(float(v1)),
+              W(float(v2)), W(static_cast<std::uint32_t>(vorder)), W(data)});
     if (!c.executing()) return;
   }
   if (error != GL_NO_ERROR) return c.set_error(error);
@@ -224,18 +230,15 @@ void define_map(Context& c, GLenum target, int dims, float u1, float u2, GLint u
     return c.set_error(error);
   if (!points) return;
   EvalMap& map = (dims == 1 ? c.eval_map1 : c.eval_map2)[std::size_t(map_index(target, dims))];
-  map.uorder = uorder;
-  map.vorder = vorder;
-  map.u1 = u1;
-  map.u2 = u2;
-  map.v1 = v1;
-  map.v2 = v2;
-  map.points.assign(points, points + std::size_t(map.uorder * map.vorder * k));
+  map = {
+      uorder, vorder, u1, u2, v1, v2, std::vector<float>(points, points + std::size_t(uorder * vorder * k))};
 }
 
 // The grid coordinate of step i of n from a to b: i * ((b - a) / n) + a, in floats
 // as the spec's equivalent code writes it.
-float grid_at(GLint i, float a, float b, GLint n) { return static_cast<float>(i) * ((b - a) / static_cast<float>(n)) + a; }
+float grid_at(GLint i, float a, float b, GLint n) {
+  return static_cast<float>(i) * ((b - a) / static_cast<float>(n)) + a;
+}
 
 template <class T>
 void get_map(Context& c, GLenum target, GLenum query, T* v) {
@@ -244,8 +247,10 @@ void get_map(Context& c, GLenum target, GLenum query, T* v) {
   if (!map) return c.set_error(GL_INVALID_ENUM);
   const bool two_d = map_index(target, 2) >= 0;
   auto put = [](float x) {
-    if constexpr (std::is_integral_v<T>) return static_cast<T>(std::lround(x));
-    else return static_cast<T>(x);
+    if constexpr (std::is_integral_v<T>)
+      return static_cast<T>(std::lround(x));
+    else
+      return static_cast<T>(x);
   };
   switch (query) {
     case GL_COEFF:
@@ -263,7 +268,8 @@ void get_map(Context& c, GLenum target, GLenum query, T* v) {
         v[3] = put(map->v2);
       }
       break;
-    default: c.set_error(GL_INVALID_ENUM);
+    default:
+      c.set_error(GL_INVALID_ENUM);
   }
 }
 
@@ -359,20 +365,23 @@ void eval_mesh2(Context& c, GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
         for (GLint i = i1; i <= i2; ++i) eval_point2(c, i, j);
       end(c);
       break;
-    default: c.set_error(GL_INVALID_ENUM);
+    default:
+      c.set_error(GL_INVALID_ENUM);
   }
 }
 
 namespace api {
 
-void glMap1f(Context& c, GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) {
+void glMap1f(Context& c, GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order,
+             const GLfloat* points) {
   map_call<GLfloat>(c, target, 1, u1, u2, stride, order, 0, 1, 0, 1, points);
 }
-void glMap1d(Context& c, GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order, const GLdouble* points) {
+void glMap1d(Context& c, GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order,
+             const GLdouble* points) {
   map_call<GLdouble>(c, target, 1, u1, u2, stride, order, 0, 1, 0, 1, points);
 }
-void glMap2f(Context& c, GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2,
-             GLint vstride, GLint vorder, const GLfloat* points) {
+void glMap2f(Context& c, GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1,
+             GLfloat v2, GLint vstride, GLint vorder, const GLfloat* points) {
   map_call<GLfloat>(c, target, 2, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points);
 }
 void glMap2d(Context& c, GLenum target, GLdouble u1, GLdouble u2, GLint ustride, GLint uorder, GLdouble v1,
@@ -411,8 +420,8 @@ void glMapGrid1d(Context& c, GLint un, GLdouble u1, GLdouble u2) {
   glMapGrid1f(c, un, static_cast<float>(u1), static_cast<float>(u2));
 }
 void glMapGrid2f(Context& c, GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2) {
-  SL_RECORD(Op::kMapGrid2, W(static_cast<std::uint32_t>(un)), W(u1), W(u2), W(static_cast<std::uint32_t>(vn)), W(v1),
-            W(v2));
+  SL_RECORD(Op::kMapGrid2, W(static_cast<std::uint32_t>(un)), W(u1), W(u2), W(static_cast<std::uint32_t>(vn)),
+            W(v1), W(v2));
   map_grid2(c, un, u1, u2, vn, v1, v2);
 }
 void glMapGrid2d(Context& c, GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2) {

@@ -25,7 +25,8 @@ double binomial(int n, int i) {
 double bezier1(const float* points, int k, int order, double t, int x) {
   const int n = order - 1;
   double s = 0;
-  for (int i = 0; i <= n; ++i) s += binomial(n, i) * std::pow(t, i) * std::pow(1 - t, n - i) * points[i * k + x];
+  for (int i = 0; i <= n; ++i)
+    s += binomial(n, i) * std::pow(t, i) * std::pow(1 - t, n - i) * points[i * k + x];
   return s;
 }
 
@@ -34,8 +35,9 @@ double bezier2(const float* points, int k, int uorder, int vorder, double s, dou
   double r = 0;
   for (int i = 0; i < uorder; ++i)
     for (int j = 0; j < vorder; ++j)
-      r += binomial(uorder - 1, i) * std::pow(s, i) * std::pow(1 - s, uorder - 1 - i) * binomial(vorder - 1, j) *
-           std::pow(t, j) * std::pow(1 - t, vorder - 1 - j) * points[(i * vorder + j) * k + x];
+      r += binomial(uorder - 1, i) * std::pow(s, i) * std::pow(1 - s, uorder - 1 - i) *
+           binomial(vorder - 1, j) * std::pow(t, j) * std::pow(1 - t, vorder - 1 - j) *
+           points[(i * vorder + j) * k + x];
   return r;
 }
 
@@ -122,7 +124,8 @@ TEST_F(Evaluators, ColorMapColoursTheVertexOnly) {
     glEvalCoord1d(u);
     glEnd();
     auto p = gl.rgba(16, 16);
-    for (int x = 0; x < 3; ++x) EXPECT_NEAR(p[x], bezier1(&colors[0][0], 4, 3, u, x) * 255, 1.0) << u << " " << x;
+    for (int x = 0; x < 3; ++x)
+      EXPECT_NEAR(p[x], bezier1(&colors[0][0], 4, 3, u, x) * 255, 1.0) << u << " " << x;
   }
   // The current colour is not changed by the evaluation (section 5.1).
   GLfloat current[4];
@@ -249,7 +252,8 @@ std::vector<float> patch(int k) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 4; ++j) {
       const float w = k == 4 ? 1.0f + 0.25f * float(i + j) : 1.0f;
-      p.insert(p.end(), {w * (4 + 11.0f * float(i)), w * (5 + 7.0f * float(j)), w * 0.3f * float((i * 2 + j) % 3 - 1)});
+      p.insert(p.end(), {w * (4 + 11.0f * float(i)), w * (5 + 7.0f * float(j)),
+                         w * 0.3f * float((i * 2 + j) % 3 - 1)});
       if (k == 4) p.push_back(w);
     }
   return p;
@@ -293,7 +297,8 @@ void expect_auto_normal(Evaluators& test, int k) {
       du[x] = (point(s + h, t, x) - point(s - h, t, x)) / (2 * h);
       dv[x] = (point(s, t + h, x) - point(s, t - h, x)) / (2 * h);
     }
-    const double n[3] = {du[1] * dv[2] - du[2] * dv[1], du[2] * dv[0] - du[0] * dv[2], du[0] * dv[1] - du[1] * dv[0]};
+    const double n[3] = {du[1] * dv[2] - du[2] * dv[1], du[2] * dv[0] - du[0] * dv[2],
+                         du[0] * dv[1] - du[1] * dv[0]};
     const double nz = n[2] / std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     ASSERT_GT(nz, 0.1);  // the cases face the light, so the point is lit
     const auto pixels = test.lit();
@@ -356,7 +361,8 @@ void coord2(int i, int j) { glEvalCoord2f(grid(i, 0.1f, 1.9f, 7), grid(j, 1.2f, 
 
 TEST_F(Meshes, EvalMesh1IsItsEquivalentCode) {
   for (GLenum mode : {GL_LINE, GL_POINT}) {
-    const auto mesh = drawn(mode == GL_LINE ? +[] { glEvalMesh1(GL_LINE, 1, 8); } : +[] { glEvalMesh1(GL_POINT, 1, 8); });
+    const auto mesh =
+        drawn(mode == GL_LINE ? +[] { glEvalMesh1(GL_LINE, 1, 8); } : +[] { glEvalMesh1(GL_POINT, 1, 8); });
     const auto loop = drawn(mode == GL_LINE ? +[] {
       glBegin(GL_LINE_STRIP);
       for (int i = 1; i <= 8; ++i) coord1(i);
@@ -378,31 +384,26 @@ TEST_F(Meshes, EvalMesh1IsItsEquivalentCode) {
             drawn(+[] { glEvalMesh1(GL_LINE, 0, 9); }));
 }
 
+void point2(int i, int j) { glEvalPoint2(i, j); }
+
+// The spec's code for glEvalMesh2(GL_FILL, 1, 6, 0, 4), each grid point issued by `at`.
+template <void (*at)(int, int)>
+void fill_rows() {
+  for (int j = 0; j < 4; ++j) {
+    glBegin(GL_QUAD_STRIP);
+    for (int i = 1; i <= 6; ++i) {
+      at(i, j);
+      at(i, j + 1);
+    }
+    glEnd();
+  }
+}
+
 TEST_F(Meshes, EvalMesh2FillIsQuadStripsAlongU) {
   const auto mesh = drawn(+[] { glEvalMesh2(GL_FILL, 1, 6, 0, 4); });
-  const auto loop = drawn(+[] {
-    for (int j = 0; j < 4; ++j) {
-      glBegin(GL_QUAD_STRIP);
-      for (int i = 1; i <= 6; ++i) {
-        coord2(i, j);
-        coord2(i, j + 1);
-      }
-      glEnd();
-    }
-  });
-  EXPECT_EQ(mesh, loop);
+  EXPECT_EQ(mesh, drawn(fill_rows<coord2>));
+  EXPECT_EQ(mesh, drawn(fill_rows<point2>));
   EXPECT_NE(mesh, drawn(+[] {}));
-  EXPECT_EQ(drawn(+[] {
-              for (int j = 0; j < 4; ++j) {
-                glBegin(GL_QUAD_STRIP);
-                for (int i = 1; i <= 6; ++i) {
-                  glEvalPoint2(i, j);
-                  glEvalPoint2(i, j + 1);
-                }
-                glEnd();
-              }
-            }),
-            mesh);
 }
 
 TEST_F(Meshes, EvalMesh2LineAndPoint) {
@@ -484,7 +485,8 @@ TEST_F(Evaluators, MapsAreCopiedAtCallTimeAndIntoLists) {
   glDeleteLists(list, 1);
 
   // A 2D map with both strides larger than k.
-  const float grid2[2][3][4] = {{{1, 2, 3, 0}, {4, 5, 6, 0}, {7, 8, 9, 0}}, {{10, 11, 12, 0}, {13, 14, 15, 0}, {16, 17, 18, 0}}};
+  const float grid2[2][3][4] = {{{1, 2, 3, 0}, {4, 5, 6, 0}, {7, 8, 9, 0}},
+                                {{10, 11, 12, 0}, {13, 14, 15, 0}, {16, 17, 18, 0}}};
   glMap2f(GL_MAP2_VERTEX_3, 0, 1, 12, 2, 0, 1, 4, 3, &grid2[0][0][0]);
   GLint order[2];
   glGetMapiv(GL_MAP2_VERTEX_3, GL_ORDER, order);
@@ -540,9 +542,11 @@ TEST(EvaluatorState, InitialValuesAndQueries) {
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
+constexpr float kPoints[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+
 TEST(EvaluatorState, ErrorsChangeNothing) {
   GlContext gl;
-  const float pts[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+  const float* pts = kPoints;
   glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 2, pts);
   glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 1, 0, 1, 3, 1, pts);
   glMapGrid1f(3, 0, 1);
@@ -566,42 +570,38 @@ TEST(EvaluatorState, ErrorsChangeNothing) {
     EXPECT_EQ(get_int(GL_MAP1_GRID_SEGMENTS), 3) << what;
     EXPECT_EQ(get_int(GL_MAP2_GRID_SEGMENTS), 3) << what;
   };
-  glMap1f(GL_MAP2_VERTEX_3, 0, 1, 3, 2, pts);
-  expect(GL_INVALID_ENUM, "1D map of a 2D target");
-  glMap1f(GL_TEXTURE_2D, 0, 1, 3, 2, pts);
-  expect(GL_INVALID_ENUM, "not a map");
-  glMap1f(GL_MAP1_VERTEX_3, 1, 1, 3, 2, pts);
-  expect(GL_INVALID_VALUE, "u1 == u2");
-  glMap1d(GL_MAP1_VERTEX_3, 0, 1, 2, 2, nullptr);
-  expect(GL_INVALID_VALUE, "stride < k");
-  glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 0, pts);
-  expect(GL_INVALID_VALUE, "order 0");
-  glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 31, pts);
-  expect(GL_INVALID_VALUE, "order above GL_MAX_EVAL_ORDER");
-  glMap2f(GL_MAP1_VERTEX_3, 0, 1, 3, 1, 0, 1, 3, 1, pts);
-  expect(GL_INVALID_ENUM, "2D map of a 1D target");
-  glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 1, 2, 2, 3, 1, pts);
-  expect(GL_INVALID_VALUE, "v1 == v2");
-  glMap2d(GL_MAP2_VERTEX_3, 0, 1, 3, 1, 0, 1, 2, 1, nullptr);
-  expect(GL_INVALID_VALUE, "vstride < k");
-  glMap2f(GL_MAP2_VERTEX_3, 0, 1, 2, 1, 0, 1, 3, 1, pts);
-  expect(GL_INVALID_VALUE, "ustride < k");
-  glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 1, 0, 1, 3, 31, pts);
-  expect(GL_INVALID_VALUE, "vorder above the maximum");
-  glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 0, 0, 1, 3, 1, pts);
-  expect(GL_INVALID_VALUE, "uorder 0");
-  glMapGrid1f(0, 0, 1);
-  expect(GL_INVALID_VALUE, "grid of 0 segments");
-  glMapGrid1d(-2, 0, 1);
-  expect(GL_INVALID_VALUE, "negative grid");
-  glMapGrid2f(2, 0, 1, 0, 0, 1);
-  expect(GL_INVALID_VALUE, "2D grid of 0 v segments");
-  glMapGrid2d(0, 0, 1, 2, 0, 1);
-  expect(GL_INVALID_VALUE, "2D grid of 0 u segments");
-  glEvalMesh1(GL_FILL, 0, 1);
-  expect(GL_INVALID_ENUM, "glEvalMesh1(GL_FILL)");
-  glEvalMesh2(GL_TRIANGLES, 0, 1, 0, 1);
-  expect(GL_INVALID_ENUM, "glEvalMesh2 mode");
+  struct Case {
+    GLenum error;
+    const char* what;
+    void (*call)();
+  };
+  const Case cases[] = {
+      {GL_INVALID_ENUM, "1D map of a 2D target", +[] { glMap1f(GL_MAP2_VERTEX_3, 0, 1, 3, 2, kPoints); }},
+      {GL_INVALID_ENUM, "not a map", +[] { glMap1f(GL_TEXTURE_2D, 0, 1, 3, 2, kPoints); }},
+      {GL_INVALID_VALUE, "u1 == u2", +[] { glMap1f(GL_MAP1_VERTEX_3, 1, 1, 3, 2, kPoints); }},
+      {GL_INVALID_VALUE, "stride < k", +[] { glMap1d(GL_MAP1_VERTEX_3, 0, 1, 2, 2, nullptr); }},
+      {GL_INVALID_VALUE, "order 0", +[] { glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 0, kPoints); }},
+      {GL_INVALID_VALUE, "order above GL_MAX_EVAL_ORDER",
+       +[] { glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 31, kPoints); }},
+      {GL_INVALID_ENUM, "2D map of a 1D target",
+       +[] { glMap2f(GL_MAP1_VERTEX_3, 0, 1, 3, 1, 0, 1, 3, 1, kPoints); }},
+      {GL_INVALID_VALUE, "v1 == v2", +[] { glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 1, 2, 2, 3, 1, kPoints); }},
+      {GL_INVALID_VALUE, "vstride < k", +[] { glMap2d(GL_MAP2_VERTEX_3, 0, 1, 3, 1, 0, 1, 2, 1, nullptr); }},
+      {GL_INVALID_VALUE, "ustride < k", +[] { glMap2f(GL_MAP2_VERTEX_3, 0, 1, 2, 1, 0, 1, 3, 1, kPoints); }},
+      {GL_INVALID_VALUE, "vorder above the maximum",
+       +[] { glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 1, 0, 1, 3, 31, kPoints); }},
+      {GL_INVALID_VALUE, "uorder 0", +[] { glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 0, 0, 1, 3, 1, kPoints); }},
+      {GL_INVALID_VALUE, "grid of 0 segments", +[] { glMapGrid1f(0, 0, 1); }},
+      {GL_INVALID_VALUE, "negative grid", +[] { glMapGrid1d(-2, 0, 1); }},
+      {GL_INVALID_VALUE, "2D grid of 0 v segments", +[] { glMapGrid2f(2, 0, 1, 0, 0, 1); }},
+      {GL_INVALID_VALUE, "2D grid of 0 u segments", +[] { glMapGrid2d(0, 0, 1, 2, 0, 1); }},
+      {GL_INVALID_ENUM, "glEvalMesh1(GL_FILL)", +[] { glEvalMesh1(GL_FILL, 0, 1); }},
+      {GL_INVALID_ENUM, "glEvalMesh2 mode", +[] { glEvalMesh2(GL_TRIANGLES, 0, 1, 0, 1); }},
+  };
+  for (const Case& k : cases) {
+    k.call();
+    expect(k.error, k.what);
+  }
   GLfloat out[4] = {-5, -5, -5, -5};
   glGetMapfv(GL_TEXTURE_2D, GL_COEFF, out);
   expect(GL_INVALID_ENUM, "glGetMap target");
