@@ -49,15 +49,19 @@ struct GlContext {
 
 // Single-value queries (the first of a query's values); -999 where the call wrote
 // nothing.
+// Room for the largest query (a matrix, 16 values), so a query of several values
+// (GL_MAP2_GRID_SEGMENTS, GL_VIEWPORT) writes inside it.
 inline GLint get_int(GLenum pname) {
-  GLint v = -999;
-  glGetIntegerv(pname, &v);
-  return v;
+  GLint v[16];
+  for (GLint& x : v) x = -999;
+  glGetIntegerv(pname, v);
+  return v[0];
 }
 inline float get_float(GLenum pname) {
-  GLfloat v = -999;
-  glGetFloatv(pname, &v);
-  return v;
+  GLfloat v[16];
+  for (GLfloat& x : v) x = -999;
+  glGetFloatv(pname, v);
+  return v[0];
 }
 inline GLint tex_parameter_of(GLenum target, GLenum pname) {
   GLint v = -999;
